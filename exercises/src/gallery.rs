@@ -1,0 +1,69 @@
+//! The registry of every figure and chart the workspace renders.
+//!
+//! Each figure is an example program of its section's crate
+//! (`lighting/examples/fig5_01_ambient.rs`, ...), readable and runnable on
+//! its own with `cargo run -p lighting --example fig5_01_ambient`. Each of
+//! those files follows one small contract:
+//!
+//! ```text
+//! pub const FIGURE: &str;   // "Fig. 5.1", or "Chart" / "Extra" for what the chapter has no number for
+//! pub const CAPTION: &str;  // what the figure shows and what to look for
+//! pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>>;  // the files it wrote
+//! fn main()                 // render(out_dir(<section>)) when run as an example
+//! ```
+//!
+//! The gallery includes the same files here as modules (`#[path]`), so the
+//! program a student reads is exactly the one the gallery runs, and
+//! `tests/gallery.rs` checks that no example is missing from [`FIGURES`].
+
+use std::error::Error;
+use std::path::{Path, PathBuf};
+
+/// One entry of the gallery.
+#[derive(Clone, Copy)]
+pub struct Figure {
+    /// The crate (and `out/` folder) it belongs to, e.g. `"lighting"`.
+    pub section: &'static str,
+    /// The example's name, e.g. `"fig5_01_ambient"`.
+    pub name: &'static str,
+    /// The chapter's figure number, e.g. `"Fig. 5.1"`.
+    pub figure: &'static str,
+    /// What it shows.
+    pub caption: &'static str,
+    /// Renders it into the given folder and returns the files written.
+    pub render: fn(&Path) -> Result<Vec<PathBuf>, Box<dyn Error>>,
+}
+
+/// Declares an example file as a module of this crate and makes its [`Figure`] entry.
+///
+/// `section / name = "path"` includes the example file at `path` (relative to
+/// this file; `#[path]` takes only a literal, so it is spelled out). The
+/// example's own `main` is unused here, hence the `allow(dead_code)`.
+macro_rules! figures {
+    ($($section:ident / $name:ident = $path:literal),* $(,)?) => {
+        $(
+            #[allow(dead_code)]
+            #[path = $path]
+            mod $name;
+        )*
+        /// Every figure and chart, in chapter order.
+        pub const FIGURES: &[Figure] = &[
+            $(Figure {
+                section: stringify!($section),
+                name: stringify!($name),
+                figure: $name::FIGURE,
+                caption: $name::CAPTION,
+                render: $name::render,
+            },)*
+        ];
+    };
+}
+
+figures! {
+    lighting / fig5_01_ambient = "../../lighting/examples/fig5_01_ambient.rs",
+    lighting / fig5_04_lambert = "../../lighting/examples/fig5_04_lambert.rs",
+    lighting / fig5_09_phong = "../../lighting/examples/fig5_09_phong.rs",
+    lighting / phong_terms = "../../lighting/examples/phong_terms.rs",
+    lighting / phong_vs_blinn = "../../lighting/examples/phong_vs_blinn.rs",
+    lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
+}

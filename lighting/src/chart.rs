@@ -1,0 +1,436 @@
+//! # Measurements: error against time, as CSV and as an SVG chart
+//!
+//! The chapter keeps trading accuracy for speed: a fast square root, fewer
+//! lights, a coarser hemicube, a lower level of detail. Every crate of the
+//! workspace measures such a trade the same way, as rows of a
+//! [`Measurement`] (which method, with which parameter, how wrong, how
+//! slow), writes them with [`write_csv`] (columns `method,param,error,seconds`)
+//! and draws them with [`plot_error_vs_seconds`]: a log-log chart with one
+//! coloured line per method, its points joined in the order of the
+//! parameter. Good methods sit in the bottom-left corner.
+//!
+//! The charts are SVG (no system fonts, no bitmap backend): open them in a
+//! browser.
+
+use plotters::prelude::*;
+use std::io::{self, Write};
+use std::path::Path;
+
+/// One measured point: a method, its parameter, its error and its cost.
+///
+/// ```
+/// use lighting::chart::Measurement;
+/// let m = Measurement::new("fast_inv_sqrt", "1", 1.75e-3, 1.2e-9);
+/// assert_eq!(m.param, "1");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measurement {
+    /// The method's name, e.g. `"fast_inv_sqrt"`; one chart series per method.
+    pub method: String,
+    /// The method's parameter, e.g. a number of Newton steps (`"1"`); may be empty.
+    /// Points of one method are joined in the order of `param` (numerically
+    /// when every `param` of the method is a number).
+    pub param: String,
+    /// The error, in whatever unit the chart's y label names (≥ 0).
+    pub error: f64,
+    /// The cost in seconds (per call, per frame, ...: the caller says which).
+    pub seconds: f64,
+}
+
+impl Measurement {
+    /// A measurement from its four fields.
+    pub fn new(
+        method: impl Into<String>,
+        param: impl Into<String>,
+        error: f64,
+        seconds: f64,
+    ) -> Self {
+        Measurement {
+            method: method.into(),
+            param: param.into(),
+            error,
+            seconds,
+        }
+    }
+}
+
+/// The CSV header line [`write_csv`] writes (without the newline).
+pub const CSV_HEADER: &str = "method,param,error,seconds";
+
+/// Quotes a CSV field only if it needs it (RFC 4180: comma, quote, newline).
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_owned()
+    }
+}
+
+/// Formats a number so that it reads back exactly: plain decimals between
+/// 1e-3 and 1e6, scientific notation otherwise (Rust's shortest round trip).
+fn csv_number(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Writes `rows` as CSV to `path`, creating the parent folders.
+///
+/// The header is exactly `method,param,error,seconds`; fields are quoted only
+/// when they contain a comma, a quote or a line break; numbers are written so
+/// that they parse back to the same `f64` (`0.0343`, `1.2e-9`). Lines end
+/// with `\n`.
+///
+/// ```
+/// use lighting::chart::{write_csv, Measurement};
+/// let path = std::env::temp_dir().join("lighting_doc_write_csv/m.csv");
+/// write_csv(&path, &[Measurement::new("a, b", "2", 0.5, 1e-9)]).unwrap();
+/// let text = std::fs::read_to_string(&path).unwrap();
+/// assert_eq!(text, "method,param,error,seconds\n\"a, b\",2,0.5,1e-9\n");
+/// ```
+pub fn write_csv(path: &Path, rows: &[Measurement]) -> io::Result<()> {
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let mut out = io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(out, "{CSV_HEADER}")?;
+    for row in rows {
+        writeln!(
+            out,
+            "{},{},{},{}",
+            csv_field(&row.method),
+            csv_field(&row.param),
+            csv_number(row.error),
+            csv_number(row.seconds)
+        )?;
+    }
+    out.flush()
+}
+
+/// Splits CSV text into records of fields (RFC 4180 quoting).
+fn parse_csv_records(text: &str) -> Vec<Vec<String>> {
+    let mut records = Vec::new();
+    let mut record = Vec::new();
+    let mut field = String::new();
+    let mut in_quotes = false;
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (in_quotes, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => in_quotes = false,
+            (true, c) => field.push(c),
+            (false, '"') => in_quotes = true,
+            (false, ',') => record.push(std::mem::take(&mut field)),
+            (false, '\r') => {}
+            (false, '\n') => {
+                record.push(std::mem::take(&mut field));
+                records.push(std::mem::take(&mut record));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    if !field.is_empty() || !record.is_empty() {
+        record.push(field);
+        records.push(record);
+    }
+    records
+}
+
+/// Reads a CSV file written by [`write_csv`] back into measurements.
+///
+/// Expects the header [`CSV_HEADER`]; fails with `InvalidData` on a wrong
+/// header, a row without four fields or a number that does not parse.
+///
+/// ```
+/// use lighting::chart::{read_csv, write_csv, Measurement};
+/// let path = std::env::temp_dir().join("lighting_doc_read_csv/m.csv");
+/// let rows = vec![Measurement::new("f32::sqrt", "", 5.96e-8, 3.1e-10)];
+/// write_csv(&path, &rows).unwrap();
+/// assert_eq!(read_csv(&path).unwrap(), rows);
+/// ```
+pub fn read_csv(path: &Path) -> io::Result<Vec<Measurement>> {
+    let invalid = |what: String| io::Error::new(io::ErrorKind::InvalidData, what);
+    let text = std::fs::read_to_string(path)?;
+    let mut records = parse_csv_records(&text).into_iter();
+    match records.next() {
+        Some(header) if header.join(",") == CSV_HEADER => {}
+        other => {
+            return Err(invalid(format!(
+                "expected header {CSV_HEADER}, found {other:?}"
+            )));
+        }
+    }
+    records
+        .map(|fields| match <[String; 4]>::try_from(fields) {
+            Ok([method, param, error, seconds]) => {
+                let number = |s: &str| {
+                    s.parse::<f64>()
+                        .map_err(|e| invalid(format!("bad number {s:?}: {e}")))
+                };
+                Ok(Measurement {
+                    error: number(&error)?,
+                    seconds: number(&seconds)?,
+                    method,
+                    param,
+                })
+            }
+            Err(fields) => Err(invalid(format!("expected 4 fields, found {fields:?}"))),
+        })
+        .collect()
+}
+
+/// Formats a time in seconds with an SI prefix: `1 ns`, `20 µs`, `3 s`.
+fn format_seconds(seconds: f64) -> String {
+    let (scale, unit) = match seconds.abs() {
+        s if s >= 1.0 => (1.0, "s"),
+        s if s >= 1e-3 => (1e3, "ms"),
+        s if s >= 1e-6 => (1e6, "µs"),
+        s if s >= 1e-9 => (1e9, "ns"),
+        _ => (1e12, "ps"),
+    };
+    let value = seconds * scale;
+    if (value - value.round()).abs() < 1e-6 * value.abs().max(1.0) {
+        format!("{value:.0} {unit}")
+    } else {
+        format!("{value:.1} {unit}")
+    }
+}
+
+/// Sort key for the parameters of one series: numeric if all parse.
+fn param_order(rows: &mut [&Measurement]) {
+    if rows.iter().all(|r| r.param.trim().parse::<f64>().is_ok()) {
+        rows.sort_by(|a, b| {
+            let a: f64 = a.param.trim().parse().unwrap_or(0.0);
+            let b: f64 = b.param.trim().parse().unwrap_or(0.0);
+            a.total_cmp(&b)
+        });
+    } else {
+        rows.sort_by(|a, b| a.param.cmp(&b.param));
+    }
+}
+
+/// A log axis range covering `[lo, hi]` with a margin of a fifth of the span
+/// (at least a factor of 2) on each side.
+fn log_range(lo: f64, hi: f64) -> std::ops::Range<f64> {
+    let (llo, lhi) = (lo.log10(), hi.log10());
+    let margin = ((lhi - llo) * 0.2).max(2f64.log10());
+    10f64.powf(llo - margin)..10f64.powf(lhi + margin)
+}
+
+/// Draws `rows` as an SVG chart of error against time, log-log, at `path`.
+///
+/// - x axis: `seconds`, log scale, ticks labelled with SI prefixes
+///   (`1 ns`, `10 ns`, ...) under `x_label`; y axis: `error`, log scale,
+///   labelled `y_label`; `title` above.
+/// - One coloured series per distinct `method` (in order of first
+///   appearance), its points joined in the order of `param` (numeric order
+///   when all of the method's params are numbers) and each point labelled
+///   with its `param`; a legend names the methods.
+/// - Axis ranges come from the data with a margin on each side.
+/// - **Zero (or negative) errors** cannot be drawn on a log axis: they are
+///   drawn at a floor one decade below the smallest positive error of all
+///   rows (1e-16 if there is none), and their label gets a "(0)" suffix.
+///   Times ≤ 0 are clamped the same way. Rows with a NaN or infinite error
+///   or time are left out.
+///
+/// The parent folders of `path` are created. Fails if the file cannot be
+/// written.
+///
+/// ```
+/// use lighting::chart::{plot_error_vs_seconds, Measurement};
+/// let path = std::env::temp_dir().join("lighting_doc_plot/chart.svg");
+/// let rows = [Measurement::new("exact", "", 0.0, 2e-9), Measurement::new("fast", "0", 0.03, 1e-9)];
+/// plot_error_vs_seconds(&path, "demo", "time per call", "max relative error", &rows).unwrap();
+/// assert!(std::fs::read_to_string(&path).unwrap().contains("fast"));
+/// ```
+pub fn plot_error_vs_seconds(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    rows: &[Measurement],
+) -> Result<(), Box<dyn std::error::Error>> {
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let rows: Vec<&Measurement> = rows
+        .iter()
+        .filter(|r| r.error.is_finite() && r.seconds.is_finite())
+        .collect();
+    let floor_of = |values: &mut dyn Iterator<Item = f64>| {
+        values
+            .filter(|&v| v > 0.0)
+            .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.min(v))))
+            .map_or(1e-16, |m| m / 10.0)
+    };
+    let error_floor = floor_of(&mut rows.iter().map(|r| r.error));
+    let seconds_floor = floor_of(&mut rows.iter().map(|r| r.seconds));
+    let point = |r: &Measurement| (r.seconds.max(seconds_floor), r.error.max(error_floor));
+
+    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for r in &rows {
+        let (x, y) = point(r);
+        (x_lo, x_hi, y_lo, y_hi) = (x_lo.min(x), x_hi.max(x), y_lo.min(y), y_hi.max(y));
+    }
+    if rows.is_empty() {
+        (x_lo, x_hi, y_lo, y_hi) = (1e-9, 1e-6, 1e-6, 1.0);
+    }
+
+    let mut methods: Vec<&str> = Vec::new();
+    for r in &rows {
+        if !methods.contains(&r.method.as_str()) {
+            methods.push(&r.method);
+        }
+    }
+
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(
+            log_range(x_lo, x_hi).log_scale(),
+            log_range(y_lo, y_hi).log_scale(),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .x_label_formatter(&|x| format_seconds(*x))
+        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .draw()?;
+
+    for (index, method) in methods.iter().enumerate() {
+        let color = Palette99::pick(index).to_rgba();
+        let mut series: Vec<&Measurement> = rows
+            .iter()
+            .copied()
+            .filter(|r| r.method == *method)
+            .collect();
+        param_order(&mut series);
+        let points: Vec<(f64, f64)> = series.iter().map(|r| point(r)).collect();
+        chart
+            .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?
+            .label(*method)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+        chart.draw_series(series.iter().zip(&points).map(|(r, &p)| {
+            let label = if r.error > 0.0 {
+                r.param.clone()
+            } else if r.param.is_empty() {
+                "(0)".to_owned()
+            } else {
+                format!("{} (0)", r.param)
+            };
+            EmptyElement::at(p)
+                + Circle::new((0, 0), 4, color.filled())
+                + Text::new(label, (6, -14), ("sans-serif", 13))
+        }))?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        std::env::temp_dir()
+            .join(format!("lighting_chart_tests_{}", std::process::id()))
+            .join(name)
+    }
+
+    fn rows() -> Vec<Measurement> {
+        vec![
+            Measurement::new("f32::sqrt", "", 5.960464477539063e-8, 4.2e-10),
+            Measurement::new("fast_inv_sqrt", "0", 0.0343757, 3.0e-10),
+            Measurement::new("fast_inv_sqrt", "1", 0.0017523, 5.5e-10),
+            Measurement::new("quoted \"name\", with comma", "a\nb", 0.0, 1.5),
+        ]
+    }
+
+    #[test]
+    fn csv_text_has_the_exact_header_and_quotes_only_when_needed() {
+        let path = scratch("sub/dir/rows.csv");
+        write_csv(&path, &rows()).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(
+            text,
+            "method,param,error,seconds\n\
+             f32::sqrt,,5.960464477539063e-8,4.2e-10\n\
+             fast_inv_sqrt,0,0.0343757,3e-10\n\
+             fast_inv_sqrt,1,0.0017523,5.5e-10\n\
+             \"quoted \"\"name\"\", with comma\",\"a\nb\",0,1.5\n"
+        );
+    }
+
+    #[test]
+    fn csv_round_trips_every_field_exactly() {
+        let path = scratch("round_trip.csv");
+        write_csv(&path, &rows()).unwrap();
+        assert_eq!(read_csv(&path).unwrap(), rows());
+    }
+
+    #[test]
+    fn reading_a_csv_with_a_wrong_header_fails() {
+        let path = scratch("wrong.csv");
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, "a,b,c,d\n").unwrap();
+        assert_eq!(
+            read_csv(&path).unwrap_err().kind(),
+            io::ErrorKind::InvalidData
+        );
+    }
+
+    #[test]
+    fn the_svg_chart_is_written_and_names_every_method() {
+        let path = scratch("charts/chart.svg");
+        plot_error_vs_seconds(&path, "test chart", "time per call", "error", &rows()).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.starts_with("<svg"), "{}", &svg[..80.min(svg.len())]);
+        for method in ["f32::sqrt", "fast_inv_sqrt", "test chart"] {
+            assert!(svg.contains(method), "{method} missing from the SVG");
+        }
+        // XML-escaped, but present.
+        assert!(svg.contains("quoted"));
+    }
+
+    #[test]
+    fn a_chart_of_no_rows_is_still_a_valid_svg() {
+        let path = scratch("empty.svg");
+        plot_error_vs_seconds(&path, "empty", "x", "y", &[]).unwrap();
+        assert!(std::fs::read_to_string(&path).unwrap().contains("</svg>"));
+    }
+
+    #[test]
+    fn times_are_labelled_with_si_prefixes() {
+        assert_eq!(format_seconds(1e-9), "1 ns");
+        assert_eq!(format_seconds(2.5e-6), "2.5 µs");
+        assert_eq!(format_seconds(3.0), "3 s");
+    }
+
+    #[test]
+    fn numeric_params_are_joined_in_numeric_order() {
+        let a = Measurement::new("m", "10", 1.0, 1.0);
+        let b = Measurement::new("m", "9", 1.0, 1.0);
+        let mut series = vec![&a, &b];
+        param_order(&mut series);
+        assert_eq!(series[0].param, "9");
+    }
+}

@@ -1,0 +1,61 @@
+//! # Section 5.1: lighting models
+//!
+//! How much light leaves a point of a surface towards the eye. The section
+//! builds the answer term by term, and this crate follows it in the same
+//! order; read the modules top to bottom.
+//!
+//! | module | what it holds | equations | figures (examples) |
+//! |---|---|---|---|
+//! | [`color`] | linear RGB colours, sRGB encoding | | |
+//! | [`light`] | point and directional lights | | |
+//! | [`material`] | the chapter's coefficients Ka, Kd, Ks, n, ks, kt, eta | | |
+//! | [`ambient`] | ambient light | (5.1)-(5.2) | `fig5_01_ambient` |
+//! | [`lambert`] | Lambert's diffuse reflection | (5.3)-(5.6) | `fig5_04_lambert` |
+//! | [`phong`] | Phong's highlight and Blinn's half-vector form | (5.7)-(5.11) | `fig5_09_phong`, `phong_terms`, `phong_vs_blinn` |
+//! | [`local`] | the sum over many lights, with and without shadows | (5.12)-(5.13), (5.15)-(5.16) | |
+//! | [`whitted`] | Whitted's global model | (5.14) | |
+//! | [`optics`] | the reflection and refraction directions (Snell's law) | (5.10) | |
+//! | [`fast_sqrt`] | the fast (inverse) square root the chapter attributes to Lalonde | | `chart_sqrt` |
+//! | [`brdf`] | 5.1.5: physically based BRDFs (normalised Blinn-Phong, Cook-Torrance) | | |
+//! | [`sphere_view`] | the analytic sphere every lighting figure shades | | |
+//! | [`output`] | PNG output of a linear image, shared by every later crate | | |
+//! | [`chart`] | measurements (`method,param,error,seconds`), their CSV and SVG chart | | |
+//!
+//! Conventions (the same in every crate of the workspace): vectors are
+//! [`glam::Vec3`], colours are linear RGB in a `Vec3`, the world is
+//! right-handed with y up. Every direction passed to a lighting function
+//! points *away* from the surface point: `normal` out of the surface,
+//! `to_light` towards the light, `to_viewer` towards the eye, and each of them
+//! must be unit length (checked with `debug_assert!`).
+//!
+//! ```
+//! use lighting::{lambert, Vec3};
+//! // A light straight above a floor: cos(0) = 1, all of Kd * Il is reflected.
+//! let i = lambert::lambert(Vec3::splat(0.8), Vec3::ONE, Vec3::Y, Vec3::Y);
+//! assert_eq!(i, Vec3::splat(0.8));
+//! ```
+
+pub mod color;
+pub mod light;
+pub mod material;
+
+pub mod ambient;
+pub mod lambert;
+pub mod local;
+pub mod optics;
+pub mod phong;
+pub mod whitted;
+
+pub mod brdf;
+pub mod fast_sqrt;
+
+pub mod chart;
+pub mod output;
+pub mod sphere_view;
+
+pub use color::Color;
+pub use glam::Vec3;
+pub use light::Light;
+pub use local::LightingModel;
+pub use material::Material;
+pub use optics::{reflect, refract};
