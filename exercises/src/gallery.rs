@@ -19,6 +19,9 @@
 use std::error::Error;
 use std::path::{Path, PathBuf};
 
+/// How a figure is rendered: into a folder, returning the files it wrote.
+pub type RenderFn = fn(&Path) -> Result<Vec<PathBuf>, Box<dyn Error>>;
+
 /// One entry of the gallery.
 #[derive(Clone, Copy)]
 pub struct Figure {
@@ -31,7 +34,7 @@ pub struct Figure {
     /// What it shows.
     pub caption: &'static str,
     /// Renders it into the given folder and returns the files written.
-    pub render: fn(&Path) -> Result<Vec<PathBuf>, Box<dyn Error>>,
+    pub render: RenderFn,
 }
 
 /// Declares an example file as a module of this crate and makes its [`Figure`] entry.
@@ -65,5 +68,5 @@ figures! {
     lighting / fig5_09_phong = "../../lighting/examples/fig5_09_phong.rs",
     lighting / phong_terms = "../../lighting/examples/phong_terms.rs",
     lighting / phong_vs_blinn = "../../lighting/examples/phong_vs_blinn.rs",
-    lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
+    // PENDING lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
 }

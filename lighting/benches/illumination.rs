@@ -5,6 +5,9 @@
 //! Each function is timed on a fixed batch of 1024 shading points on the
 //! unit sphere, so the numbers are per batch; divide by 1024 for one call.
 
+// `criterion_group!` generates an undocumented `pub fn benches`.
+#![allow(missing_docs)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use lighting::local::{ShadingPoint, local_illumination};
 use lighting::{Light, LightingModel, Material, Vec3, lambert, phong};

@@ -21,6 +21,7 @@ pub const CAPTION: &str = "Ambient light only (Eq. 5.2) with Ka = 0.2, 0.5, 1.0:
     every point reflects Ka·Ia, so the sphere is a flat disk with no shape.";
 
 /// Renders the figure into `out_dir`.
+// ANCHOR: render
 pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     let ambient_light = Vec3::ONE;
     let spheres: Vec<_> = [0.2, 0.5, 1.0]
@@ -47,6 +48,7 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     write_png(&grid(&spheres, 3, 8, [0.0; 3]), &path)?;
     Ok(vec![path])
 }
+// ANCHOR_END: render
 
 #[allow(dead_code)]
 fn main() -> Result<(), Box<dyn Error>> {

@@ -25,6 +25,7 @@ pub const CAPTION: &str = "Lambert's diffuse reflection (Eqs. 5.3-5.6) under one
     and past the terminator only the ambient term is left.";
 
 /// Renders the figure into `out_dir`.
+// ANCHOR: render
 pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     let ambient_light = Vec3::ONE;
     let light = Light::Directional {
@@ -56,6 +57,7 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     write_png(&grid(&spheres, 4, 8, [0.0; 3]), &path)?;
     Ok(vec![path])
 }
+// ANCHOR_END: render
 
 #[allow(dead_code)]
 fn main() -> Result<(), Box<dyn Error>> {

@@ -24,6 +24,7 @@ pub const CAPTION: &str = "Phong's highlight (Eqs. 5.7-5.10): rows Ks = 0.2, 0.5
     n its size.";
 
 /// Renders the figure into `out_dir`.
+// ANCHOR: render
 pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     let ambient_light = Vec3::ONE;
     let light = Light::Directional {
@@ -57,6 +58,7 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     write_png(&grid(&spheres, 4, 6, [0.0; 3]), &path)?;
     Ok(vec![path])
 }
+// ANCHOR_END: render
 
 #[allow(dead_code)]
 fn main() -> Result<(), Box<dyn Error>> {

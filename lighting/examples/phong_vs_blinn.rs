@@ -20,6 +20,7 @@ use lighting::phong::{
 use lighting::sphere_view::render_sphere;
 use lighting::{Vec3, lambert};
 use std::error::Error;
+use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::{Path, PathBuf};
 
 /// Not a numbered figure of the chapter.
@@ -40,7 +41,7 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     for angle_deg in [25.0_f32, 80.0] {
         // The light turned `angle_deg` from the view direction (+z) towards the upper left.
         let a = angle_deg.to_radians();
-        let l = Vec3::new(-a.sin() * 0.7071, a.sin() * 0.7071, a.cos()).normalize();
+        let l = Vec3::new(-a.sin() * FRAC_1_SQRT_2, a.sin() * FRAC_1_SQRT_2, a.cos());
         let diffuse = move |nrm: Vec3| 0.05 * Vec3::ONE + lambert::lambert(k_d, i_l, nrm, l);
         cells.push(render_sphere(180, Vec3::ZERO, |p| {
             diffuse(p.normal) + phong_specular(k_s, n, i_l, p.normal, l, p.to_viewer)

@@ -20,6 +20,8 @@ use crate::Color;
 /// assert_eq!(i, Vec3::new(0.2, 0.1, 0.0));
 /// ```
 #[doc(alias = "ambient light")]
+// ANCHOR: ambient
 pub fn ambient(k_a: Color, i_a: Color) -> Color {
     k_a * i_a
 }
+// ANCHOR_END: ambient

@@ -332,8 +332,9 @@ pub const MIN_ROUGHNESS: f32 = 1e-3;
 /// `G₂` removes those that are hidden or in shadow, `F` says how much each
 /// mirror reflects. `G₂/(4 (n·l)(n·v))` is evaluated in the algebraically
 /// equal, division-safe form `0.5 / (n·l·√((n·v)²(1−α²)+α²) + n·v·√((n·l)²(1−α²)+α²))`.
-/// This single-scattering model never creates energy (it loses a little at
-/// high roughness), so with `k_d + k_s ≤ 1` and `F0 ≤ 1` the albedo is at
+/// This single-scattering model never creates energy (it loses the light
+/// that bounces between microfacets: seen from above, a white surface with
+/// α = 1 keeps only `1 − ln 2 ≈ 0.31`), so with `k_d + k_s ≤ 1` and `F0 ≤ 1` the albedo is at
 /// most 1. Roughness is clamped to at least [`MIN_ROUGHNESS`]. Zero when
 /// `n·l ≤ 0` or `n·v ≤ 0`.
 ///

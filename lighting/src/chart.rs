@@ -201,6 +201,34 @@ fn format_seconds(seconds: f64) -> String {
     }
 }
 
+/// Labels a log-axis tick only at 1, 2 and 5 times a power of ten, so that
+/// the many minor ticks plotters draws do not overlap.
+fn label_if_round(value: f64, format: impl Fn(f64) -> String) -> String {
+    let mantissa = value / 10f64.powf(value.log10().floor());
+    if [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .any(|m| (mantissa - m).abs() < 1e-6)
+    {
+        format(value)
+    } else {
+        String::new()
+    }
+}
+
+/// Series colours: the Tableau 10 palette, distinct on white.
+const SERIES_COLORS: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
 /// Sort key for the parameters of one series: numeric if all parse.
 fn param_order(rows: &mut [&Measurement]) {
     if rows.iter().all(|r| r.param.trim().parse::<f64>().is_ok()) {
@@ -303,12 +331,12 @@ pub fn plot_error_vs_seconds(
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
-        .x_label_formatter(&|x| format_seconds(*x))
-        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .x_label_formatter(&|x| label_if_round(*x, format_seconds))
+        .y_label_formatter(&|y| label_if_round(*y, |y| format!("{y:.0e}")))
         .draw()?;
 
     for (index, method) in methods.iter().enumerate() {
-        let color = Palette99::pick(index).to_rgba();
+        let color = SERIES_COLORS[index % SERIES_COLORS.len()].to_rgba();
         let mut series: Vec<&Measurement> = rows
             .iter()
             .copied()

@@ -31,8 +31,7 @@ pub type Color = Vec3;
 /// assert!((srgb_encode(0.18) - 0.4614).abs() < 1e-3);
 /// ```
 pub fn srgb_encode(linear: f32) -> f32 {
-    // `max` before `min` maps NaN to 0 (f32::max returns the non-NaN operand).
-    let c = linear.max(0.0).min(1.0);
+    let c = saturate(linear);
     if c <= 0.003_130_8 {
         12.92 * c
     } else {
@@ -50,10 +49,25 @@ pub fn srgb_encode(linear: f32) -> f32 {
 /// assert!((srgb_decode(srgb_encode(c)) - c).abs() < 1e-6);
 /// ```
 pub fn srgb_decode(encoded: f32) -> f32 {
-    let s = encoded.max(0.0).min(1.0);
+    let s = saturate(encoded);
     if s <= 0.040_45 {
         s / 12.92
     } else {
         ((s + 0.055) / 1.055).powf(2.4)
     }
+}
+
+/// Clamps `x` to `[0, 1]`, mapping NaN to 0 (where `f32::clamp` would keep the NaN).
+///
+/// A NaN from a degenerate computation then shows as a black pixel, not as
+/// whatever the PNG encoder makes of it.
+///
+/// ```
+/// use lighting::color::saturate;
+/// assert_eq!(saturate(1.5), 1.0);
+/// assert_eq!(saturate(-0.5), 0.0);
+/// assert_eq!(saturate(f32::NAN), 0.0);
+/// ```
+pub fn saturate(x: f32) -> f32 {
+    if x >= 0.0 { x.min(1.0) } else { 0.0 }
 }

@@ -35,8 +35,10 @@
 //! For comparison, `f32::sqrt` is correctly rounded (2⁻²⁴ ≈ 5.96e-8) and
 //! `1.0 / x.sqrt()` is within 8.94e-8. The example `chart_sqrt` draws error
 //! against time per call; `benches/sqrt.rs` times them with criterion. On a
-//! modern CPU the hardware square root is about as fast as the trick and
-//! exact, which is why this is a history lesson, not a recommendation.
+//! modern CPU the trick without Newton steps is still a few times faster
+//! than the hardware square root, but two steps, which are still 80 times
+//! less accurate, cost about as much: a history lesson more than a
+//! recommendation.
 
 use glam::Vec3;
 
@@ -60,14 +62,18 @@ pub const LOMONT_MAGIC: u32 = 0x5f37_5a86;
 /// rounded up in the fourth digit: 3.43758e-2, 1.75234e-3, 4.73299e-6.
 /// For 3 or more steps the error reaches the `f32` rounding floor,
 /// about 1.5e-7.
+// ANCHOR: inv_sqrt_error_bound
 pub const FAST_INV_SQRT_MAX_REL_ERROR: [f32; 3] = [3.438e-2, 1.753e-3, 4.734e-6];
+// ANCHOR_END: inv_sqrt_error_bound
 
 /// Maximum relative error `|y − √x| / √x` of [`fast_sqrt`], indexed by the
 /// number of Newton steps (0, 1, 2), over all positive normal `x`.
 ///
 /// Measured like [`FAST_INV_SQRT_MAX_REL_ERROR`]: 3.43758e-2, 1.75232e-3,
 /// 4.75568e-6 (the final multiplication by `x` adds one rounding).
+// ANCHOR: sqrt_error_bound
 pub const FAST_SQRT_MAX_REL_ERROR: [f32; 3] = [3.438e-2, 1.753e-3, 4.756e-6];
+// ANCHOR_END: sqrt_error_bound
 
 /// The fast inverse square root `1/√x` with [`QUAKE_MAGIC`] and `newton_steps`
 /// Newton-Raphson steps.
@@ -118,6 +124,7 @@ pub fn fast_inv_sqrt(x: f32, newton_steps: u32) -> f32 {
 /// assert!((fast_inv_sqrt_with_magic(16.0, LOMONT_MAGIC, 2) - 0.25).abs() < 0.25 * 5e-6);
 /// ```
 #[inline]
+// ANCHOR: fast_inv_sqrt_with_magic
 pub fn fast_inv_sqrt_with_magic(x: f32, magic: u32, newton_steps: u32) -> f32 {
     let half_x = 0.5 * x;
     let mut y = f32::from_bits(magic.wrapping_sub(x.to_bits() >> 1));
@@ -126,6 +133,7 @@ pub fn fast_inv_sqrt_with_magic(x: f32, magic: u32, newton_steps: u32) -> f32 {
     }
     y
 }
+// ANCHOR_END: fast_inv_sqrt_with_magic
 
 /// The fast square root `√x = x · (1/√x)`, built on [`fast_inv_sqrt`].
 ///
@@ -164,9 +172,11 @@ pub fn fast_sqrt(x: f32, newton_steps: u32) -> f32 {
 /// assert_eq!(fast_normalize(Vec3::ZERO, 1), Vec3::ZERO);
 /// ```
 #[inline]
+// ANCHOR: fast_normalize
 pub fn fast_normalize(v: Vec3, newton_steps: u32) -> Vec3 {
     v * fast_inv_sqrt(v.length_squared(), newton_steps)
 }
+// ANCHOR_END: fast_normalize
 
 /// The maximum relative error `|approx(x) − exact(x)| / |exact(x)|` over every
 /// `f32` in `[1, 4)` (all 2²⁴ of them), computed in `f64`.
@@ -175,7 +185,7 @@ pub fn fast_normalize(v: Vec3, newton_steps: u32) -> Vec3 {
 /// for the bit trick (and for correctly rounded functions up to the same
 /// rounding behaviour), this is the maximum over all positive normal floats.
 /// `exact` receives `x` widened to `f64`, e.g. `|x| 1.0 / x.sqrt()`. Takes
-/// about 50 ms in a release build; the tests and `chart_sqrt` use it.
+/// about 0.1 s in a release build; the tests and `chart_sqrt` use it.
 ///
 /// ```
 /// use lighting::fast_sqrt::max_relative_error;

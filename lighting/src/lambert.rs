@@ -34,9 +34,11 @@ use glam::Vec3;
 #[doc(alias = "Lambertian")]
 #[doc(alias = "diffuse")]
 #[doc(alias = "N·L")]
+// ANCHOR: lambert
 pub fn lambert(k_d: Color, i_l: Color, normal: Vec3, to_light: Vec3) -> Color {
     debug_assert!(normal.is_normalized(), "normal must be unit length");
     debug_assert!(to_light.is_normalized(), "to_light must be unit length");
     let cos_alpha = normal.dot(to_light).max(0.0);
     k_d * i_l * cos_alpha
 }
+// ANCHOR_END: lambert

@@ -18,6 +18,7 @@ use glam::Vec3;
 /// Which terms of the local model to evaluate: the chapter's three models,
 /// with the highlight in Phong's or Blinn's form.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+// ANCHOR: lighting_model
 pub enum LightingModel {
     /// Ambient only, Eq. (5.2): a flat silhouette (Fig. 5.1).
     Ambient,
@@ -28,6 +29,7 @@ pub enum LightingModel {
     /// Ambient, diffuse and Blinn's highlight `(N·H)^n` with unit H, Eq. (5.11).
     BlinnPhong,
 }
+// ANCHOR_END: lighting_model
 
 /// The point being shaded: where it is and the two directions that matter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +91,7 @@ pub fn local_illumination(
 /// let in_shadow = local_illumination_shadowed(LightingModel::Lambert, &m, Vec3::ONE, Vec3::ONE, &[sun], &at, |_| 0.0);
 /// assert_eq!(in_shadow, Vec3::splat(m.k_a)); // only the ambient term is left
 /// ```
+// ANCHOR: local_illumination_shadowed
 pub fn local_illumination_shadowed(
     model: LightingModel,
     material: &Material,
@@ -130,3 +133,4 @@ pub fn local_illumination_shadowed(
     }
     i
 }
+// ANCHOR_END: local_illumination_shadowed

@@ -28,11 +28,13 @@ use glam::Vec3;
 /// assert!((r - Vec3::new(-1.0, 1.0, 0.0).normalize()).length() < 1e-6);
 /// ```
 #[doc(alias = "mirror direction")]
+// ANCHOR: reflect
 pub fn reflect(to_light: Vec3, normal: Vec3) -> Vec3 {
     debug_assert!(normal.is_normalized(), "normal must be unit length");
     debug_assert!(to_light.is_normalized(), "to_light must be unit length");
     2.0 * normal.dot(to_light) * normal - to_light
 }
+// ANCHOR_END: reflect
 
 /// The refracted direction by Snell's law `η1·sin θ1 = η2·sin θ2`, or `None` on total internal reflection.
 ///
@@ -58,14 +60,20 @@ pub fn reflect(to_light: Vec3, normal: Vec3) -> Vec3 {
 /// ```
 #[doc(alias = "Snell")]
 #[doc(alias = "transmission")]
+// ANCHOR: refract
 pub fn refract(incident: Vec3, normal: Vec3, eta1: f32, eta2: f32) -> Option<Vec3> {
     debug_assert!(incident.is_normalized(), "incident must be unit length");
     debug_assert!(normal.is_normalized(), "normal must be unit length");
     let r = eta1 / eta2;
     let c = -incident.dot(normal);
-    let k = 1.0 - r * r * (1.0 - c * c);
+    // k = 1 − r²(1 − c²), rearranged as (1 − r)(1 + r) + r²c²: the same
+    // number, but without subtracting two values near 1 at grazing incidence
+    // (with r = 1 it gives k = c² exactly, so equal indices pass the ray
+    // straight through even at 89.98°, where the plain form is 2·10⁻⁵ off).
+    let k = (1.0 - r) * (1.0 + r) + r * r * c * c;
     if k < 0.0 {
         return None;
     }
     Some(r * incident + (r * c - k.sqrt()) * normal)
 }
+// ANCHOR_END: refract

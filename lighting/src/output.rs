@@ -6,7 +6,7 @@
 //! comparisons with other renderers, [`write_png_linear16`] writes 16-bit
 //! linear values instead.
 
-use crate::color::srgb_encode;
+use crate::color::{saturate, srgb_encode};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -82,7 +82,7 @@ pub fn write_png_linear16(image: &LinearImage, path: &Path) -> Result<(), Output
         image.height(),
         |x, y| {
             let p = image.get_pixel(x, y).0;
-            image::Rgb(p.map(|c| (c.max(0.0).min(1.0) * 65535.0).round() as u16))
+            image::Rgb(p.map(|c| (saturate(c) * 65535.0).round() as u16))
         },
     );
     out.save(path).map_err(|source| OutputError {

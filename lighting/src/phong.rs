@@ -46,6 +46,7 @@ use glam::Vec3;
 /// ```
 #[doc(alias = "Phong")]
 #[doc(alias = "specular")]
+// ANCHOR: phong_specular
 pub fn phong_specular(
     k_s: Color,
     shininess: f32,
@@ -62,6 +63,7 @@ pub fn phong_specular(
     let cos_phi = r.dot(to_viewer).max(0.0);
     k_s * i_l * cos_phi.powf(shininess)
 }
+// ANCHOR_END: phong_specular
 
 /// The unit half vector `H = (L + V)/|L + V|` of Eq. (5.11), normalised.
 ///
@@ -75,6 +77,7 @@ pub fn phong_specular(
 /// assert_eq!(half_vector(Vec3::X, -Vec3::X), None);
 /// ```
 #[doc(alias = "half vector")]
+// ANCHOR: half_vector
 pub fn half_vector(to_light: Vec3, to_viewer: Vec3) -> Option<Vec3> {
     debug_assert!(to_light.is_normalized(), "to_light must be unit length");
     debug_assert!(to_viewer.is_normalized(), "to_viewer must be unit length");
@@ -83,6 +86,7 @@ pub fn half_vector(to_light: Vec3, to_viewer: Vec3) -> Option<Vec3> {
     let length = sum.length();
     (length > 1e-6).then(|| sum / length)
 }
+// ANCHOR_END: half_vector
 
 /// The half vector exactly as the chapter writes it, `H = (L + V)/2`: NOT unit length.
 ///
@@ -96,9 +100,11 @@ pub fn half_vector(to_light: Vec3, to_viewer: Vec3) -> Option<Vec3> {
 /// let h = chapter_half_vector(Vec3::X, Vec3::Y);
 /// assert!((h.length() - 45f32.to_radians().cos()).abs() < 1e-6);
 /// ```
+// ANCHOR: chapter_half_vector
 pub fn chapter_half_vector(to_light: Vec3, to_viewer: Vec3) -> Vec3 {
     (to_light + to_viewer) / 2.0
 }
+// ANCHOR_END: chapter_half_vector
 
 /// Blinn's highlight `I = I_l·K_s·max(0, N·H)^n` with the unit half vector, Eq. (5.11).
 ///
@@ -115,6 +121,7 @@ pub fn chapter_half_vector(to_light: Vec3, to_viewer: Vec3) -> Vec3 {
 /// ```
 #[doc(alias = "Blinn")]
 #[doc(alias = "Blinn-Phong")]
+// ANCHOR: blinn_phong_specular
 pub fn blinn_phong_specular(
     k_s: Color,
     shininess: f32,
@@ -132,6 +139,7 @@ pub fn blinn_phong_specular(
         None => Color::ZERO,
     }
 }
+// ANCHOR_END: blinn_phong_specular
 
 /// The Blinn exponent whose highlight has about the width of Phong's with exponent `n`: `4n`.
 ///
@@ -144,6 +152,8 @@ pub fn blinn_phong_specular(
 /// ```
 /// assert_eq!(lighting::phong::blinn_exponent_matching_phong(10.0), 40.0);
 /// ```
+// ANCHOR: blinn_exponent_matching_phong
 pub fn blinn_exponent_matching_phong(phong_shininess: f32) -> f32 {
     4.0 * phong_shininess
 }
+// ANCHOR_END: blinn_exponent_matching_phong

@@ -27,6 +27,8 @@ use crate::Color;
 /// assert_eq!(i, Vec3::splat(0.85));
 /// ```
 #[doc(alias = "global illumination")]
+// ANCHOR: whitted
 pub fn whitted(local: Color, k_r: f32, reflected: Color, k_t: f32, transmitted: Color) -> Color {
     local + k_r * reflected + k_t * transmitted
 }
+// ANCHOR_END: whitted

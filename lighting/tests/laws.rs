@@ -8,6 +8,7 @@ use lighting::phong::{
 };
 use lighting::{Light, LightingModel, Material, Vec3, lambert::lambert, reflect, refract};
 use proptest::prelude::*;
+use std::f32::consts::{FRAC_PI_2, PI, TAU};
 
 /// A unit vector from spherical angles: θ from the +y axis (the normal), φ around it.
 fn dir(theta: f32, phi: f32) -> Vec3 {
@@ -20,25 +21,25 @@ fn dir(theta: f32, phi: f32) -> Vec3 {
 
 /// Directions in the upper hemisphere (above the surface whose normal is +y), not grazing.
 fn upper() -> impl Strategy<Value = Vec3> {
-    (0.0f32..1.5, 0.0f32..std::f32::consts::TAU).prop_map(|(t, p)| dir(t, p))
+    (0.0f32..1.5, 0.0f32..TAU).prop_map(|(t, p)| dir(t, p))
 }
 
 /// Any direction, away from the poles' rounding.
 fn any_dir() -> impl Strategy<Value = Vec3> {
-    (0.01f32..3.13, 0.0f32..std::f32::consts::TAU).prop_map(|(t, p)| dir(t, p))
+    (0.01f32..3.13, 0.0f32..TAU).prop_map(|(t, p)| dir(t, p))
 }
 
 const ONE: Vec3 = Vec3::ONE;
 
 proptest! {
     #[test]
-    fn lambert_follows_cos_alpha(theta in 0.0f32..1.57, phi in 0.0f32..6.28, k_d in 0.0f32..1.0) {
+    fn lambert_follows_cos_alpha(theta in 0.0f32..FRAC_PI_2, phi in 0.0f32..TAU, k_d in 0.0f32..1.0) {
         let i = lambert(Vec3::splat(k_d), ONE, Vec3::Y, dir(theta, phi));
         prop_assert!((i.x - k_d * theta.cos()).abs() < 1e-5);
     }
 
     #[test]
-    fn lambert_is_zero_behind_the_surface(theta in 1.5708f32..3.14159, phi in 0.0f32..6.28) {
+    fn lambert_is_zero_behind_the_surface(theta in FRAC_PI_2..PI, phi in 0.0f32..TAU) {
         let l = dir(theta, phi);
         prop_assume!(Vec3::Y.dot(l) <= 0.0);
         prop_assert_eq!(lambert(ONE, ONE, Vec3::Y, l), Vec3::ZERO);
@@ -84,7 +85,7 @@ proptest! {
 
     #[test]
     fn refract_obeys_snells_law_in_the_plane_of_incidence(
-        theta in 0.0f32..1.55, phi in 0.0f32..6.28, eta1 in 1.0f32..2.5, eta2 in 1.0f32..2.5,
+        theta in 0.0f32..1.55, phi in 0.0f32..TAU, eta1 in 1.0f32..2.5, eta2 in 1.0f32..2.5,
     ) {
         let d = -dir(theta, phi); // travelling down towards the surface y = 0
         let n = Vec3::Y;
@@ -105,7 +106,7 @@ proptest! {
     fn refract_returns_none_exactly_beyond_the_critical_angle(eta1 in 1.1f32..2.5, margin in 0.001f32..0.5) {
         let critical = (1.0 / eta1).asin();
         let inside = -dir(critical - margin.min(critical), 0.3);
-        let beyond = -dir((critical + margin).min(1.5707), 0.3);
+        let beyond = -dir((critical + margin).min(FRAC_PI_2 - 1e-4), 0.3);
         prop_assert!(refract(inside, Vec3::Y, eta1, 1.0).is_some());
         prop_assert!(refract(beyond, Vec3::Y, eta1, 1.0).is_none());
     }
@@ -295,4 +296,20 @@ fn srgb_encoding_is_monotone_and_round_trips() {
     assert_eq!(srgb_encode(f32::NAN), 0.0);
     // Above 1 clamps to the top of the scale (1.055 - 0.055 rounds to 1 - 2^-24 in f32).
     assert!((srgb_encode(2.0) - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn refract_with_equal_indices_stays_exact_at_grazing_incidence_where_the_plain_formula_drifts() {
+    // 89.98° from the normal, equal indices: the ray must pass straight through.
+    let d = -dir(89.98f32.to_radians(), 0.0);
+    let t = refract(d, Vec3::Y, 1.33, 1.33).unwrap();
+    let error = (t - d).length();
+    // The plain form k = 1 − r²(1 − c²), evaluated the same way in f32.
+    let r = 1.33f32 / 1.33;
+    let c = -d.dot(Vec3::Y);
+    let k_plain = 1.0 - r * r * (1.0 - c * c);
+    let t_plain = r * d + (r * c - k_plain.sqrt()) * Vec3::Y;
+    let error_plain = (t_plain - d).length();
+    assert!(error < 1e-7, "rearranged form: {error}");
+    assert!(error_plain > 1e-6, "plain form: {error_plain}");
 }

@@ -46,13 +46,17 @@ fn main() {
     for figure in chosen {
         bar.set_message(format!("{}/{}", figure.section, figure.name));
         let start = Instant::now();
-        let files = (figure.render)(&lighting::output::out_dir(figure.section))
-            .map_err(|e| e.to_string());
+        let files =
+            (figure.render)(&lighting::output::out_dir(figure.section)).map_err(|e| e.to_string());
         let seconds = start.elapsed().as_secs_f64();
         if let Err(e) = &files {
             bar.println(format!("FAILED {}/{}: {e}", figure.section, figure.name));
         }
-        rendered.push(Rendered { figure, files, seconds });
+        rendered.push(Rendered {
+            figure,
+            files,
+            seconds,
+        });
         bar.inc(1);
     }
     bar.finish_with_message("done");
@@ -127,5 +131,7 @@ fn index_html(out: &Path, rendered: &[Rendered]) -> String {
 
 /// Escapes text for HTML.
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
