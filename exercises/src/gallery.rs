@@ -68,5 +68,5 @@ figures! {
     lighting / fig5_09_phong = "../../lighting/examples/fig5_09_phong.rs",
     lighting / phong_terms = "../../lighting/examples/phong_terms.rs",
     lighting / phong_vs_blinn = "../../lighting/examples/phong_vs_blinn.rs",
-    // PENDING lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
+    lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
 }

@@ -175,7 +175,8 @@ fn classic_phong_reflects_more_than_it_receives_though_k_d_plus_k_s_is_one() {
 #[test]
 fn classic_phong_with_all_energy_in_the_lobe_exceeds_one_below_exponent_four() {
     // k_s = 1, k_d = 0: ρ = 2π/(n+2) > 1 exactly when n < 2π − 2 ≈ 4.28.
-    for (shininess, expected) in [(1.0f32, 2.0944f32), (2.0, 1.5708), (4.0, 1.0472)] {
+    for shininess in [1.0f32, 2.0, 4.0] {
+        let expected = std::f32::consts::TAU / (shininess + 2.0); // 2.094, 1.571, 1.047
         let phong = ClassicPhong {
             k_d: 0.0,
             k_s: 1.0,
