@@ -52,7 +52,7 @@ struct Include {
     anchor: Option<String>,
 }
 
-/// Whether the part after `path:` selects lines (`10`, `10:20`, `:20`, `10:`) rather than an anchor.
+/// Whether the part after `path:` selects lines (`10`, `10:20`, `:20`) rather than an anchor.
 fn is_line_range(selector: &str) -> bool {
     selector.chars().all(|c| c.is_ascii_digit() || c == ':')
 }
@@ -243,18 +243,18 @@ fn every_included_anchor_has_a_start_and_an_end_line_in_that_order() {
             continue; // reported by every_included_file_exists
         };
         let place = format!("{}:{}", include.page.display(), include.line);
+        let file = file.display();
         match anchor_lines(&text, name) {
             (Some(start), Some(end)) if start + 1 < end => {}
             (Some(_), Some(_)) => problems.push(format!(
-                "{place}: ANCHOR_END: {name} does not come after ANCHOR: {name} with code between, in {}",
-                file.display()
+                "{place}: in {file}, no code between ANCHOR: {name} and a later ANCHOR_END: {name}"
             )),
             (start, end) => {
                 if start.is_none() {
-                    problems.push(format!("{place}: no `ANCHOR: {name}` in {}", file.display()));
+                    problems.push(format!("{place}: no `ANCHOR: {name}` in {file}"));
                 }
                 if end.is_none() {
-                    problems.push(format!("{place}: no `ANCHOR_END: {name}` in {}", file.display()));
+                    problems.push(format!("{place}: no `ANCHOR_END: {name}` in {file}"));
                 }
             }
         }

@@ -62,12 +62,14 @@ use std::f32::consts::PI;
 /// or `n·v ≤ 0` and never return NaN for unit inputs.
 #[doc(alias = "BRDF")]
 #[doc(alias = "BxDF")]
+// ANCHOR: brdf_trait
 pub trait Brdf {
     /// The value `f(l, v)` (1/sr, monochrome) for the light direction
     /// `to_light` and the view direction `to_viewer` at a surface with
     /// `normal`, all unit length and pointing away from the surface.
     fn eval(&self, normal: Vec3, to_light: Vec3, to_viewer: Vec3) -> f32;
 }
+// ANCHOR_END: brdf_trait
 
 /// Checks the crate's precondition on directions (debug builds only).
 fn debug_assert_unit(normal: Vec3, to_light: Vec3, to_viewer: Vec3) {
@@ -188,10 +190,12 @@ impl Brdf for ClassicPhong {
 /// // n = 0: the lobe is constant, 2·4/(8π·(1+0)) = 1/π, Lambert's value.
 /// assert!((blinn_phong_normalization(0.0) - 1.0 / std::f32::consts::PI).abs() < 1e-7);
 /// ```
+// ANCHOR: blinn_phong_normalization
 pub fn blinn_phong_normalization(shininess: f32) -> f32 {
     let n = shininess;
     (n + 2.0) * (n + 4.0) / (8.0 * PI * ((-n / 2.0).exp2() + n))
 }
+// ANCHOR_END: blinn_phong_normalization
 
 /// The popular approximate normalisation of the Blinn-Phong lobe, `(n+8)/(8π)`.
 ///
@@ -406,6 +410,7 @@ impl Brdf for CookTorrance {
 /// ```
 #[doc(alias = "white furnace")]
 #[doc(alias = "hemispherical-directional reflectance")]
+// ANCHOR: directional_albedo
 pub fn directional_albedo<B: Brdf + ?Sized>(
     brdf: &B,
     normal: Vec3,
@@ -439,3 +444,4 @@ pub fn directional_albedo<B: Brdf + ?Sized>(
     }
     (sum * std::f64::consts::PI / (f64::from(k) * f64::from(k))) as f32
 }
+// ANCHOR_END: directional_albedo

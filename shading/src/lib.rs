@@ -8,3 +8,17 @@
 //! as Fig. 5.13b does and calls a per-fragment function, and the three ways of
 //! shading a mesh: flat (Fig. 5.12), Gouraud (Fig. 5.14) and Phong shading
 //! (Fig. 5.16), with the Mach bands they show or hide.
+//!
+//! | module | what it holds | equations | figures (examples) |
+//! |---|---|---|---|
+//! | [`camera`] | step (2): look-at, perspective projection, viewport; transforming points, vectors and normals | | |
+//! | [`varying`] | the values a triangle interpolates (`Varying`) | | |
+//! | [`clip`] | clipping against the near plane, in clip space | | |
+//! | [`raster`] | step (3): the z-buffered scan-line rasterizer, its fill rule, perspective-correct or screen-linear interpolation, a per-fragment function | | Fig. 5.13b |
+//! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | (5.17)-(5.19) | exercise 4 |
+
+pub mod camera;
+pub mod clip;
+pub mod polygon;
+pub mod raster;
+pub mod varying;

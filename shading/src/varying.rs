@@ -118,6 +118,9 @@ mod tests {
     fn tuples_interpolate_each_member_on_its_own() {
         let a = (1.0f32, Vec3::ZERO, Vec4::ONE);
         let b = (3.0f32, Vec3::splat(2.0), Vec4::ZERO);
-        assert_eq!(a.lerp_to(b, 0.25), (1.5, Vec3::splat(0.5), Vec4::splat(0.75)));
+        assert_eq!(
+            a.lerp_to(b, 0.25),
+            (1.5, Vec3::splat(0.5), Vec4::splat(0.75))
+        );
     }
 }
