@@ -11,11 +11,22 @@
 //!
 //! | module | what it holds | equations | figures (examples) |
 //! |---|---|---|---|
+//! | [`mesh`] | the indexed triangle mesh: positions, normals, `(u, v)`, triangles; face normals, area, bounds, transforms; load errors naming file and line | | |
+//! | [`obj`] | reading OBJ files (the bunny, the low-poly teapot) with `tobj` | | |
+//! | [`teapot`] | Newell's teapot: bicubic Bezier patches, their derivatives and normals, tessellated N x N per patch | | |
+//! | [`sphere`] | latitude/longitude spheres and icospheres with their exact normals | | exercises 3, 5 |
+//! | [`vertex_normals`] | vertex normals by averaging face normals: plain, area-, angle-weighted | | Fig. 5.13a, exercise 3 |
 //! | [`camera`] | step (2): look-at, perspective projection, viewport; transforming points, vectors and normals | | |
 //! | [`varying`] | the values a triangle interpolates (`Varying`) | | |
 //! | [`clip`] | clipping against the near plane, in clip space | | |
 //! | [`raster`] | step (3): the z-buffered scan-line rasterizer, its fill rule, perspective-correct or screen-linear interpolation, a per-fragment function | | Fig. 5.13b |
-//! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | (5.17)-(5.19) | exercise 4 |
+//! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | Fig. 5.13b | exercise 4 |
+
+pub mod mesh;
+pub mod obj;
+pub mod sphere;
+pub mod teapot;
+pub mod vertex_normals;
 
 pub mod camera;
 pub mod clip;

@@ -190,21 +190,23 @@ impl Mesh {
     /// use shading::mesh::{Bounds, Mesh};
     /// use glam::Vec3;
     /// let mesh = Mesh::from_triangles(vec![Vec3::X, -Vec3::Y, Vec3::Z], vec![[0, 1, 2]]);
-    /// assert_eq!(mesh.bounds(), Some(Bounds { min: Vec3::new(0.0, -1.0, 0.0), max: Vec3::ONE }));
+    /// assert_eq!(mesh.bounds(), Some(Bounds { min: Vec3::new(0.0, -1.0, 0.0), max: Vec3::new(1.0, 0.0, 1.0) }));
     /// assert_eq!(Mesh::default().bounds(), None);
     /// ```
     #[doc(alias = "bounding box")]
     #[doc(alias = "AABB")]
     pub fn bounds(&self) -> Option<Bounds> {
         let first = *self.positions.first()?;
-        Some(
-            self.positions
-                .iter()
-                .fold(Bounds { min: first, max: first }, |b, &p| Bounds {
-                    min: b.min.min(p),
-                    max: b.max.max(p),
-                }),
-        )
+        Some(self.positions.iter().fold(
+            Bounds {
+                min: first,
+                max: first,
+            },
+            |b, &p| Bounds {
+                min: b.min.min(p),
+                max: b.max.max(p),
+            },
+        ))
     }
 
     /// The mesh moved by the affine transform `matrix` (a model matrix).
@@ -350,7 +352,7 @@ impl fmt::Display for Problem {
                 count,
             } => write!(
                 f,
-                "{element} index {index} is out of range: {count} {element}s are defined here"
+                "{element} index {index} is out of range (OBJ counts from 1; {count} defined before this line)"
             ),
             Problem::WrongCount {
                 what,
@@ -395,7 +397,10 @@ impl MeshError {
 /// Reads a text file, turning an I/O error into a [`MeshError`] that names the file.
 pub(crate) fn read_text(path: &std::path::Path) -> Result<String, MeshError> {
     std::fs::read_to_string(path).map_err(|e| {
-        MeshError::whole(&path.display().to_string(), Problem::Unreadable(e.to_string()))
+        MeshError::whole(
+            &path.display().to_string(),
+            Problem::Unreadable(e.to_string()),
+        )
     })
 }
 

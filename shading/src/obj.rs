@@ -43,7 +43,7 @@ impl Mesh {
     /// let mesh = Mesh::from_obj_str(quad, "quad.obj").unwrap();
     /// assert_eq!(mesh.triangle_count(), 2); // triangulated
     /// let bad = Mesh::from_obj_str("v 0 0 0\nf 1 2 3\n", "bad.obj").unwrap_err();
-    /// assert_eq!(bad.to_string(), "bad.obj:2: vertex index 2 is out of range: 1 vertexs are defined here");
+    /// assert_eq!(bad.to_string(), "bad.obj:2: vertex index 2 is out of range (OBJ counts from 1; 1 defined before this line)");
     /// ```
     pub fn from_obj_str(text: &str, name: &str) -> Result<Mesh, MeshError> {
         check_lines(text, name)?;
@@ -52,7 +52,6 @@ impl Mesh {
             single_index: true,
             ignore_points: true,
             ignore_lines: true,
-            ..Default::default()
         };
         let (models, _materials) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
             Err(tobj::LoadError::OpenFileFailed)
@@ -240,7 +239,9 @@ fn check_reference(reference: &str, counts: &Counts) -> Result<(bool, bool), Pro
             continue;
         }
         let index: i64 = part.parse().map_err(|_| {
-            Problem::Malformed(format!("`{part}` in face vertex `{reference}` is not an index"))
+            Problem::Malformed(format!(
+                "`{part}` in face vertex `{reference}` is not an index"
+            ))
         })?;
         let in_range = match index {
             1.. => index as u64 <= count as u64,

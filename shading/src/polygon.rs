@@ -1,7 +1,7 @@
 //! The chapter's scan-line interpolation over a polygon, and barycentric interpolation over a triangle.
 //!
 //! Gouraud's method interpolates the vertex intensities of a polygon in two
-//! steps (Fig. 5.13b, Eqs. (5.17)-(5.19)): down the two edges that the scan
+//! steps (Fig. 5.13b): down the two edges that the scan
 //! line `y_s` crosses, then along the scan line between the two crossings:
 //!
 //! ```text
@@ -21,7 +21,7 @@
 use crate::varying::Varying;
 use glam::{Vec2, Vec3};
 
-/// The chapter's scan-line (bilinear) interpolation of vertex values at `point`, Eqs. (5.17)-(5.19).
+/// The chapter's scan-line (bilinear) interpolation of vertex values at `point` (Fig. 5.13b).
 ///
 /// - `polygon`: the screen positions of the vertices, in order around the
 ///   polygon (either direction), any number ≥ 3;
@@ -97,7 +97,9 @@ pub fn scan_line_interpolate<V: Varying>(polygon: &[Vec2], values: &[V], point: 
 /// use shading::polygon::barycentric;
 /// use glam::{Vec2, Vec3};
 /// let t = [Vec2::ZERO, Vec2::new(3.0, 0.0), Vec2::new(0.0, 3.0)];
-/// assert_eq!(barycentric(t, Vec2::new(1.0, 1.0)), Some(Vec3::splat(1.0 / 3.0))); // the centroid
+/// let l = barycentric(t, Vec2::new(1.0, 1.0)).unwrap(); // the centroid
+/// assert!((l - Vec3::splat(1.0 / 3.0)).abs().max_element() < 1e-6);
+/// assert_eq!(barycentric(t, Vec2::new(3.0, 0.0)), Some(Vec3::new(0.0, 1.0, 0.0)));
 /// ```
 pub fn barycentric(triangle: [Vec2; 3], point: Vec2) -> Option<Vec3> {
     let [p0, p1, p2] = triangle;

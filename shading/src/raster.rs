@@ -26,18 +26,22 @@
 //! and a pixel belongs to a triangle when its centre is inside, or on a top
 //! or left edge. In scan-line form: the rows `j` from `ceil(y_top − 0.5)` to
 //! `ceil(y_bottom − 0.5) − 1`, and on each row the pixels `i` from
-//! `ceil(x_a − 0.5)` to `ceil(x_b − 0.5) − 1`. Two triangles that share an
-//! edge compute the same crossing `x` for it, bit for bit (the edge is always
-//! walked from its upper end, with the same arithmetic), so one of them ends
-//! its span where the other begins it: every pixel along a shared edge is
-//! filled exactly once, with no holes and no double writes. Ties in depth go
+//! `ceil(x_a − 0.5)` to `ceil(x_b − 0.5) − 1`. The screen positions are
+//! first snapped to 1/[`SUBPIXEL`] of a pixel, as GPUs do, so that these
+//! ceilings are computed exactly, in integers, down each edge (a DDA: one
+//! division per edge, then additions). Two triangles that share an edge then
+//! find the same crossing for it on every row, so one of them ends its span
+//! where the other begins it: every pixel along a shared edge is filled
+//! exactly once, with no holes and no double writes, also where many edges
+//! meet at a vertex on a pixel centre (floating-point crossings get those
+//! wrong by one pixel: a test found it). Ties in depth go
 //! to the triangle drawn first (the test is "less", not "less or equal").
 //!
 //! **Interpolation.** [`Interpolation::PerspectiveCorrect`] interpolates
 //! `a/w` and `1/w`, which are linear on the screen, and divides per pixel:
 //! `a = (a/w)/(1/w)`, the value at the surface point the pixel sees.
 //! [`Interpolation::ScreenLinear`] interpolates `a` itself linearly on the
-//! screen, which is what the chapter's Gouraud formulas (5.17)-(5.19) do:
+//! screen, which is what the chapter's Gouraud formulas (Fig. 5.13b) do:
 //! `I_a = I_1 + (I_2 − I_1)(y_s − y_1)/(y_2 − y_1)` down one edge, `I_b`
 //! likewise down the other, `I = I_a + (I_b − I_a)(x − x_a)/(x_b − x_a)`
 //! along the scan line. The two agree for a triangle facing the eye and
@@ -74,7 +78,7 @@ pub enum Interpolation {
     #[doc(alias = "hyperbolic")]
     PerspectiveCorrect,
     /// Interpolate `a` linearly on the screen, as the chapter's Gouraud
-    /// formulas (5.17)-(5.19) do; the value drifts on a surface seen at an angle.
+    /// formulas (Fig. 5.13b) do; the value drifts on a surface seen at an angle.
     #[doc(alias = "Gouraud")]
     #[doc(alias = "affine")]
     ScreenLinear,
@@ -218,26 +222,87 @@ pub struct Rasterizer {
     pub interpolation: Interpolation,
 }
 
-/// A straight edge walked from its upper end: `x(y) = x_0 + (y − y_0)·dx/dy`.
+/// Screen coordinates are snapped to `1/SUBPIXEL` of a pixel, so that the
+/// fill rule can be decided exactly, in integers.
+///
+/// With 8 bits of subpixel precision (as most GPUs), a vertex moves by at most
+/// 1/512 of a pixel.
+pub const SUBPIXEL: i64 = 256;
+
+/// Triangles reaching further than this many pixels from the image are not
+/// drawn: beyond it the exact integer arithmetic of the edges could overflow.
+///
+/// Only a triangle almost touching the eye plane (after near clipping, with
+/// a tiny `near`) projects that far; a guard band of ±2²¹ pixels is about a
+/// thousand screens wide.
+pub const GUARD_BAND: f32 = (1u32 << 21) as f32;
+
+/// A straight edge from its upper end `(x_0, y_0)` to its lower end, in subpixel units.
+///
+/// Row `j` (centre `y_s = j + 0.5`) crosses it at `x = x_0 + (y_s − y_0)·Δx/Δy`,
+/// and the first pixel whose centre is at or right of the crossing is
+/// `ceil(x − 0.5)`. In subpixel units that is `ceil(N/D)` with
+/// `N = x_0·Δy + (y_s − y_0)·Δx − Δy·S/2` and `D = S·Δy`: integers, so the
+/// answer is exact, the same for both triangles that share the edge and for
+/// whichever row the walk starts at.
 #[derive(Clone, Copy, Debug)]
 struct Edge {
-    x0: f32,
-    y0: f32,
-    dxdy: f32,
+    x0: i64,
+    y0: i64,
+    dx: i64,
+    dy: i64,
+}
+
+/// An [`Edge`] being walked down row by row (a DDA): `first = ceil(N/D)` and
+/// the remainder `e = first·D − N ∈ [0, D)`, stepped without division.
+#[derive(Clone, Copy, Debug)]
+struct EdgeWalk {
+    first: i64,
+    e: i64,
+    d: i64,
+    step_q: i64,
+    step_r: i64,
 }
 
 impl Edge {
-    fn new(top: Vec2, bottom: Vec2) -> Self {
+    fn new(top: [i64; 2], bottom: [i64; 2]) -> Self {
         Self {
-            x0: top.x,
-            y0: top.y,
-            dxdy: (bottom.x - top.x) / (bottom.y - top.y),
+            x0: top[0],
+            y0: top[1],
+            dx: bottom[0] - top[0],
+            dy: bottom[1] - top[1],
         }
     }
 
+    /// Starts walking at row `j` (one division per edge and band).
+    fn walk_from(self, j: u32) -> EdgeWalk {
+        let y_s = j as i64 * SUBPIXEL + SUBPIXEL / 2;
+        let n = self.x0 * self.dy + (y_s - self.y0) * self.dx - self.dy * (SUBPIXEL / 2);
+        let d = SUBPIXEL * self.dy;
+        let first = -((-n).div_euclid(d));
+        let step = SUBPIXEL * self.dx;
+        EdgeWalk {
+            first,
+            e: first * d - n,
+            d,
+            step_q: step.div_euclid(d),
+            step_r: step.rem_euclid(d),
+        }
+    }
+}
+
+impl EdgeWalk {
+    /// Moves to the next row: `N += S·Δx`.
     #[inline]
-    fn x_at(self, y: f32) -> f32 {
-        self.x0 + (y - self.y0) * self.dxdy
+    fn step(&mut self) {
+        self.first += self.step_q;
+        let t = self.step_r - self.e;
+        if t > 0 {
+            self.first += 1;
+            self.e = self.d - t;
+        } else {
+            self.e = -t;
+        }
     }
 }
 
@@ -284,13 +349,17 @@ struct Setup<V> {
     front_facing: bool,
     /// First row and one past the last row, already clamped to the image.
     rows: (u32, u32),
-    /// y of the middle vertex: rows above it use `upper`, from it on `lower`.
-    y_mid: f32,
+    /// y of the middle vertex in subpixels: rows above it use `upper`, from it on `lower`.
+    y_mid: i64,
     long: Edge,
     upper: Edge,
     lower: Edge,
     /// Whether the long edge (top to bottom vertex) is the left one.
     long_is_left: bool,
+    /// The long edge in pixels, for the values at its crossing: `x(y) = x_top + (y − y_top)·dx/dy`.
+    top_x: f32,
+    top_y: f32,
+    long_dxdy: f32,
     /// The interpolants at the top vertex, their change per unit y down the
     /// long edge, and per unit x along a scan line.
     top: Interpolants<V>,
@@ -298,11 +367,16 @@ struct Setup<V> {
     along_x: Interpolants<V>,
 }
 
-/// The first pixel index `ceil(x − 0.5)` whose centre is at or right of `x`, clamped to `[0, limit]`.
+/// Clamps a pixel index computed in subpixel arithmetic to `[0, limit]`.
 #[inline]
-fn first_centre_at_or_after(x: f32, limit: u32) -> u32 {
-    // `as` saturates (and maps NaN to 0), so huge guard-band coordinates are safe.
-    ((x - 0.5).ceil().max(0.0) as u32).min(limit)
+fn clamp_index(i: i64, limit: u32) -> u32 {
+    i.clamp(0, limit as i64) as u32
+}
+
+/// The first row `ceil((y − S/2)/S)` whose centre is at or below `y` (in subpixels).
+#[inline]
+fn first_row_at_or_below(y: i64) -> i64 {
+    -((SUBPIXEL / 2 - y).div_euclid(SUBPIXEL))
 }
 
 impl Rasterizer {
@@ -311,7 +385,8 @@ impl Rasterizer {
     /// - `vertices`: clip-space positions and values to interpolate, the
     ///   output of the caller's vertex stage;
     /// - `triangles`: three indices per triangle, drawn in this order;
-    ///   a triangle with an index out of range is skipped;
+    ///   a triangle with an index out of range, no area on the screen, or
+    ///   a vertex beyond the [`GUARD_BAND`] is skipped;
     /// - `fragment`: called for each pixel a triangle covers that passes the
     ///   depth test (`depth < stored depth`); `Some(p)` writes `p` and the
     ///   depth, `None` discards the fragment (e.g. a transparent texel).
@@ -404,29 +479,44 @@ impl Rasterizer {
         if corners.iter().any(|v| v.position.w <= 0.0) {
             return None; // not a perspective (or affine) projection: nothing sensible to draw
         }
-        let screen = corners.map(|v| {
+        let limit = GUARD_BAND + viewport.width.max(viewport.height) as f32;
+        let mut screen = [(
+            [0i64; 2],
+            Interpolants {
+                z: 0.0,
+                q: 0.0,
+                a: corners[0].varying,
+            },
+        ); 3];
+        for (out, v) in screen.iter_mut().zip(corners) {
             let p: Vec4 = v.position;
             let q = 1.0 / p.w;
             let s = viewport.to_screen(p.truncate() * q);
+            // `!(a < b)` is also true for NaN.
+            if !(s.x.abs() < limit && s.y.abs() < limit) {
+                return None;
+            }
             let q = if perspective { q } else { 1.0 };
-            (
-                Vec2::new(s.x, s.y),
+            let snap = |c: f32| (c * SUBPIXEL as f32).round() as i64;
+            *out = (
+                [snap(s.x), snap(s.y)],
                 Interpolants {
                     z: s.z,
                     q,
                     a: v.varying.scale(q),
                 },
-            )
-        });
+            );
+        }
 
-        // Twice the signed area on the screen (y down): negative for a front face.
-        let e1 = screen[1].0 - screen[0].0;
-        let e2 = screen[2].0 - screen[0].0;
-        let area2 = e1.perp_dot(e2);
-        if area2.is_nan() || area2 == 0.0 {
+        // Twice the signed area on the screen (y down), exact: negative for a front face.
+        let cross = |o: [i64; 2], a: [i64; 2], b: [i64; 2]| {
+            (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+        };
+        let area2 = cross(screen[0].0, screen[1].0, screen[2].0);
+        if area2 == 0 {
             return None; // degenerate: covers no pixel centre
         }
-        let front_facing = area2 < 0.0;
+        let front_facing = area2 < 0;
         match self.culling {
             Culling::BackFaces if !front_facing => return None,
             Culling::FrontFaces if front_facing => return None,
@@ -435,34 +525,40 @@ impl Rasterizer {
 
         // Rows covered: centres with y_top ≤ y_s < y_bottom.
         let mut sorted = screen;
-        sorted.sort_by(|a, b| a.0.y.total_cmp(&b.0.y));
+        sorted.sort_by_key(|v| v.0[1]);
         let [(top, i_top), (mid, _), (bottom, i_bottom)] = sorted;
-        let first = first_centre_at_or_after(top.y, viewport.height);
-        let end = first_centre_at_or_after(bottom.y, viewport.height);
+        let first = clamp_index(first_row_at_or_below(top[1]), viewport.height);
+        let end = clamp_index(first_row_at_or_below(bottom[1]), viewport.height);
         if first >= end {
             return None;
         }
 
-        // The change of each value per unit x along a scan line (constant on a triangle):
+        // The values change linearly on the snapped triangle; per unit x along a scan line:
         // ∂f/∂x = ((f1 − f0)·e2.y − (f2 − f0)·e1.y) / area2.
+        let to_pixels = |p: [i64; 2]| Vec2::new(p[0] as f32, p[1] as f32) / SUBPIXEL as f32;
+        let e1 = to_pixels(screen[1].0) - to_pixels(screen[0].0);
+        let e2 = to_pixels(screen[2].0) - to_pixels(screen[0].0);
+        let area2 = e1.perp_dot(e2);
         let d1 = screen[1].1.sub(screen[0].1);
         let d2 = screen[2].1.sub(screen[0].1);
         let along_x = d1.scale(e2.y / area2).sub(d2.scale(e1.y / area2));
         // And per unit y down the long edge, as the chapter's I_a: (f_bottom − f_top)/(y_bottom − y_top).
-        let down_long = i_bottom.sub(i_top).scale(1.0 / (bottom.y - top.y));
+        let (top_f, bottom_f) = (to_pixels(top), to_pixels(bottom));
+        let down_long = i_bottom.sub(i_top).scale(1.0 / (bottom_f.y - top_f.y));
 
-        let long = Edge::new(top, bottom);
-        // With y down, (bottom − top) × (mid − top) < 0 when the middle vertex is right of the long edge.
-        let long_is_left = (bottom - top).perp_dot(mid - top) < 0.0;
         Some(Setup {
             triangle,
             front_facing,
             rows: (first, end),
-            y_mid: mid.y,
-            long,
+            y_mid: mid[1],
+            long: Edge::new(top, bottom),
             upper: Edge::new(top, mid),
             lower: Edge::new(mid, bottom),
-            long_is_left,
+            // With y down, (bottom − top) × (mid − top) < 0 when the middle vertex is right of the long edge.
+            long_is_left: cross(top, bottom, mid) < 0,
+            top_x: top_f.x,
+            top_y: top_f.y,
+            long_dxdy: (bottom_f.x - top_f.x) / (bottom_f.y - top_f.y),
             top: i_top,
             down_long,
             along_x,
@@ -485,28 +581,40 @@ fn scan_convert<V, P, F, const PERSPECTIVE: bool>(
 {
     let first = setup.rows.0.max(band_rows.0);
     let end = setup.rows.1.min(band_rows.1);
+    if first >= end {
+        return;
+    }
+    let row_centre = |j: u32| j as i64 * SUBPIXEL + SUBPIXEL / 2;
+    let mut long = setup.long.walk_from(first);
+    let mut on_upper = row_centre(first) < setup.y_mid;
+    let mut short = if on_upper {
+        setup.upper.walk_from(first)
+    } else {
+        setup.lower.walk_from(first)
+    };
     for j in first..end {
-        let y_s = j as f32 + 0.5;
-        // The two edge crossings of this scan line, x_a on the left and x_b on the right.
-        let x_long = setup.long.x_at(y_s);
-        let short = if y_s < setup.y_mid {
-            setup.upper
+        if on_upper && row_centre(j) >= setup.y_mid {
+            on_upper = false;
+            short = setup.lower.walk_from(j);
+        }
+        // The two edge crossings of this scan line, x_a on the left and x_b on the right,
+        // as the first pixel centres at or right of them.
+        let (a, b) = if setup.long_is_left {
+            (long.first, short.first)
         } else {
-            setup.lower
+            (short.first, long.first)
         };
-        let x_short = short.x_at(y_s);
-        let (x_a, x_b) = if setup.long_is_left {
-            (x_long, x_short)
-        } else {
-            (x_short, x_long)
-        };
-        let i_first = first_centre_at_or_after(x_a, width as u32);
-        let i_end = first_centre_at_or_after(x_b, width as u32);
+        long.step();
+        short.step();
+        let i_first = clamp_index(a, width as u32);
+        let i_end = clamp_index(b, width as u32);
         if i_first >= i_end {
             continue;
         }
-        // The values at the long edge's crossing, then at the first pixel centre of the span.
-        let at_edge = setup.top.add(setup.down_long.scale(y_s - setup.long.y0));
+        // The values at the long edge's crossing x_long, then at the first pixel centre of the span.
+        let y_s = j as f32 + 0.5;
+        let x_long = setup.top_x + (y_s - setup.top_y) * setup.long_dxdy;
+        let at_edge = setup.top.add(setup.down_long.scale(y_s - setup.top_y));
         let mut value = at_edge.add(setup.along_x.scale(i_first as f32 + 0.5 - x_long));
 
         let row = (j - band_rows.0) as usize * width;

@@ -68,7 +68,12 @@ pub fn lat_long_sphere(stacks: u32, slices: u32) -> Mesh {
     }
     for k in 1..stacks - 1 {
         for s in 0..slices {
-            let (a, b, c, d) = (ring(k, s), ring(k + 1, s), ring(k + 1, s + 1), ring(k, s + 1));
+            let (a, b, c, d) = (
+                ring(k, s),
+                ring(k + 1, s),
+                ring(k + 1, s + 1),
+                ring(k, s + 1),
+            );
             triangles.push([a, b, c]);
             triangles.push([a, c, d]);
         }

@@ -26,8 +26,8 @@
 //! whole edge of the patch collapses to one point: there `S_v = 0`, so
 //! `S_v × S_u = 0` and normalising it gives NaN. [`BezierPatch::normal`]
 //! detects this and takes the normal 10⁻⁴ further into the patch instead
-//! (the limit of the normal as the point approaches the tip), which gives
-//! +y at the lid's tip and −y at the bottom's centre.
+//! (close to the limit of the normal as the point approaches the tip),
+//! which gives +y at the lid's tip and −y at the bottom's centre, to 10⁻⁴.
 
 use crate::mesh::{Mesh, MeshError, Problem, read_text};
 use glam::{DVec3, Vec2};
@@ -38,8 +38,10 @@ pub const TEAPOT_BPT: &str = include_str!("../assets/teapot.bpt");
 
 /// How far into the patch (in u and v) the normal is taken where `S_u × S_v` vanishes.
 ///
-/// Small enough that the normal is the limit at the corner to 4 digits, large
-/// enough that `S_v` there is far from rounding noise.
+/// The benchmark's choice (`shared/bench/raster.md`). The normal found there
+/// is tilted from the exact limit by about the offset itself, 10⁻⁴ radians
+/// (0.006°): at the lid's tip `(7.5·10⁻⁵, 1, 0)` instead of `(0, 1, 0)`.
+/// Much smaller offsets bring `S_v` near rounding noise.
 pub const DEGENERATE_NORMAL_OFFSET: f64 = 1e-4;
 
 /// One bicubic Bezier patch: its 16 control points `P[i][j]`, y up, in double precision.
@@ -128,7 +130,7 @@ impl BezierPatch {
     /// collapsed to a point: the lid's tip, the bottom's centre), the normal
     /// is taken [`DEGENERATE_NORMAL_OFFSET`] further into the patch in u and
     /// v (`u, v` clamped to `[10⁻⁴, 1 − 10⁻⁴]`), which is the limit of the
-    /// normal at that point to about 4 digits.
+    /// normal at that point to about 10⁻⁴, as the benchmark does it.
     ///
     /// `None` only if the patch is degenerate inside too (collapsed to a
     /// curve or a point); never for the teapot.
@@ -139,15 +141,17 @@ impl BezierPatch {
     /// // At u = 0 the whole edge is the lid's tip: S_v = 0 there, yet the normal is up.
     /// assert_eq!(lid_top.s_v(0.0, 0.3), glam::DVec3::ZERO);
     /// let n = lid_top.normal(0.0, 0.3).unwrap();
-    /// assert!((n - glam::DVec3::Y).length() < 1e-6);
+    /// assert!((n - glam::DVec3::Y).length() < 1e-3);
     /// ```
     #[doc(alias = "Su x Sv")]
+    // ANCHOR: patch_normal
     pub fn normal(&self, u: f64, v: f64) -> Option<DVec3> {
         self.normal_if_regular(u, v).or_else(|| {
             let inside = |t: f64| t.clamp(DEGENERATE_NORMAL_OFFSET, 1.0 - DEGENERATE_NORMAL_OFFSET);
             self.normal_if_regular(inside(u), inside(v))
         })
     }
+    // ANCHOR_END: patch_normal
 
     /// `normalize(S_v × S_u)`, or `None` where the cross product vanishes.
     fn normal_if_regular(&self, u: f64, v: f64) -> Option<DVec3> {
@@ -161,9 +165,9 @@ impl BezierPatch {
     /// The diagonal of the control points' bounding box: the patch's scale.
     fn size(&self) -> f64 {
         let points = self.control_points.as_flattened();
-        let (lo, hi) = points
-            .iter()
-            .fold((points[0], points[0]), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        });
         (hi - lo).length()
     }
 }
@@ -285,7 +289,7 @@ fn parse_point(line: &str) -> Result<DVec3, Problem> {
             line.trim()
         )));
     }
-    let mut xyz = [0.0; 3];
+    let mut xyz = [0.0f64; 3];
     for (x, w) in xyz.iter_mut().zip(&words) {
         *x = w
             .parse()
@@ -361,7 +365,12 @@ pub fn tessellate(patches: &[BezierPatch], n: u32) -> Mesh {
         let index = |i: u32, j: u32| base + i * side + j;
         for i in 0..n {
             for j in 0..n {
-                let (a, b, c, d) = (index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1));
+                let (a, b, c, d) = (
+                    index(i, j),
+                    index(i + 1, j),
+                    index(i + 1, j + 1),
+                    index(i, j + 1),
+                );
                 triangles.push([a, d, c]);
                 triangles.push([a, c, b]);
             }

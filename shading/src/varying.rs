@@ -22,7 +22,7 @@ use glam::{Vec2, Vec3, Vec4};
 /// ```
 /// use shading::varying::Varying;
 /// use glam::Vec3;
-/// // Half-way between black and white is mid grey, as (5.17) interpolates I.
+/// // Half-way between black and white is mid grey, as Gouraud interpolates I.
 /// assert_eq!(Vec3::ZERO.lerp_to(Vec3::ONE, 0.5), Vec3::splat(0.5));
 /// assert_eq!((1.0f32, Vec3::X).lerp_to((3.0, Vec3::Y), 0.5), (2.0, Vec3::new(0.5, 0.5, 0.0)));
 /// ```
