@@ -17,7 +17,7 @@ use shading::clip::ClipVertex;
 use shading::mesh::Mesh;
 use shading::raster::{FrameBuffer, Rasterizer};
 
-/// The benchmark's camera for a z-up mesh: (eye, view-projection).
+/// The benchmark's camera for the y-up teapot: (eye, view-projection).
 fn bench_camera(mesh: &Mesh, width: u32, height: u32) -> (Vec3, Mat4) {
     let lo = mesh
         .positions
@@ -28,8 +28,9 @@ fn bench_camera(mesh: &Mesh, width: u32, height: u32) -> (Vec3, Mat4) {
         .iter()
         .fold(Vec3::splat(f32::MIN), |a, &p| a.max(p));
     let c = (lo + hi) * 0.5;
-    let up = Vec3::Z;
-    let o = Vec3::new(1.0, -2.0, 1.0).normalize();
+    // The teapot is y up here: raster.md's z-up view o = (1, −2, 1) turned, (x, y, z) → (x, z, −y).
+    let up = Vec3::Y;
+    let o = Vec3::new(1.0, 1.0, 2.0).normalize();
     let f = -o;
     let r = f.cross(up).normalize();
     let v = r.cross(f);
@@ -75,7 +76,7 @@ fn scene(width: u32, height: u32) -> Scene {
         .fold(Vec3::splat(f32::MIN), |a, &p| a.max(p));
     let centre = (lo + hi) * 0.5;
     let f = (centre - eye).normalize();
-    let r = f.cross(Vec3::Z).normalize();
+    let r = f.cross(Vec3::Y).normalize();
     let v = r.cross(f);
     let d = (eye - centre).length();
     let light = eye + (r * -0.5 + v * 0.5) * d;

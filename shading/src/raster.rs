@@ -55,18 +55,27 @@
 //! each drawing its triangles in order. Every value at a pixel is computed
 //! from that pixel's row and column alone, never from where a band starts,
 //! so the image is the same, bit for bit, for any number of threads.
+//!
+//! **Speed.** The work per triangle (projection, snapping, culling,
+//! gradients) is done once, the work per row is two integer steps and one
+//! evaluation of the values at the edge, and the work per pixel is one
+//! depth compare and, only if it passes, the division by `1/w` and the
+//! fragment function. Nothing is allocated per pixel or per triangle; a
+//! draw call allocates its set-up list and bins once. On the benchmark
+//! scene (`shared/bench/raster.md`) most of the time is spent in the
+//! fragment function and the span loop; the bench is `benches/raster.rs`.
 
 use crate::camera::Viewport;
-use crate::clip::{ClipVertex, clip_near};
+use crate::clip::{ClipVertex, clip_near, near_distance};
 use crate::varying::Varying;
 use glam::{Vec2, Vec4};
 use rayon::prelude::*;
 
 /// Rows per band of the image; the bands are rasterized in parallel.
 ///
-/// Small enough for a few bands per thread even on a 64-row hemicube face
-/// band of a small image, large enough that a small triangle usually lies in
-/// one band. The image does not depend on it.
+/// Small enough for several bands per thread even on a small image (a
+/// 64-row hemicube face has 8), large enough that a small triangle usually
+/// lies in one or two bands. The image does not depend on it.
 pub const BAND_HEIGHT: u32 = 8;
 
 /// How the values at the vertices are interpolated across a triangle.
@@ -274,21 +283,46 @@ impl Edge {
         }
     }
 
-    /// Starts walking at row `j` (one division per edge and band).
+    /// Starts walking at row `j` (once per edge and band).
     fn walk_from(self, j: u32) -> EdgeWalk {
         let y_s = j as i64 * SUBPIXEL + SUBPIXEL / 2;
         let n = self.x0 * self.dy + (y_s - self.y0) * self.dx - self.dy * (SUBPIXEL / 2);
         let d = SUBPIXEL * self.dy;
-        let first = -((-n).div_euclid(d));
-        let step = SUBPIXEL * self.dx;
+        let (first, e) = ceil_div(n, d);
+        let (step_q, step_r) = ceil_div(SUBPIXEL * self.dx, d);
+        // ceil_div gives step = q·d − r; the walk wants step = q'·d + r' with 0 ≤ r' < d.
+        let (step_q, step_r) = if step_r == 0 {
+            (step_q, 0)
+        } else {
+            (step_q - 1, d - step_r)
+        };
         EdgeWalk {
             first,
-            e: first * d - n,
+            e,
             d,
-            step_q: step.div_euclid(d),
-            step_r: step.rem_euclid(d),
+            step_q,
+            step_r,
         }
     }
+}
+
+/// `(c, e)` with `c = ceil(n/d)` and `e = c·d − n ∈ [0, d)`, exactly, for `d > 0`.
+///
+/// A 64-bit integer division is slow on many CPUs; the quotient is estimated
+/// in `f64` (off by at most one for our magnitudes) and corrected in integers.
+#[inline]
+fn ceil_div(n: i64, d: i64) -> (i64, i64) {
+    let mut c = (n as f64 / d as f64).ceil() as i64;
+    let mut e = c * d - n;
+    while e < 0 {
+        c += 1;
+        e += d;
+    }
+    while e >= d {
+        c -= 1;
+        e -= d;
+    }
+    (c, e)
 }
 
 impl EdgeWalk {
@@ -411,32 +445,62 @@ impl Rasterizer {
         }
         let perspective = self.interpolation == Interpolation::PerspectiveCorrect;
 
-        // Set-up, once per triangle, in parallel; `collect` keeps the order.
-        let setups: Vec<Setup<V>> = triangles
-            .par_iter()
-            .enumerate()
-            .flat_map_iter(|(index, indices)| {
-                let corners = indices.map(|i| vertices.get(i as usize).copied());
-                let mut out = [None, None];
-                if let [Some(a), Some(b), Some(c)] = corners {
-                    let clipped = clip_near([a, b, c]);
-                    for (slot, t) in out.iter_mut().zip(clipped.triangles()) {
-                        *slot = self.set_up(index, t, viewport, perspective);
-                    }
-                }
-                out.into_iter().flatten()
+        // Set-up, once per triangle, in parallel, into one slot per triangle (an
+        // indexed collect: no reallocation, no copying). The rare second triangle
+        // that near clipping makes goes to a short list of its own.
+        let set_up_clipped = |index: usize, which: usize| {
+            let corners = triangles[index].map(|i| vertices.get(i as usize).copied());
+            let [Some(a), Some(b), Some(c)] = corners else {
+                return None;
+            };
+            let clipped = clip_near([a, b, c]);
+            let t = clipped.triangles().get(which)?;
+            self.set_up(index, t, viewport, perspective)
+        };
+        let mut firsts: Vec<Option<Setup<V>>> = Vec::new();
+        (0..triangles.len())
+            .into_par_iter()
+            .map(|index| set_up_clipped(index, 0))
+            .collect_into_vec(&mut firsts);
+        let seconds: Vec<Setup<V>> = (0..triangles.len())
+            .into_par_iter()
+            .filter(|&index| {
+                let near = |i: u32| {
+                    vertices
+                        .get(i as usize)
+                        .map(|v| near_distance(v.position) >= 0.0)
+                };
+                let inside = triangles[index].map(near);
+                inside.iter().filter(|&&k| k == Some(true)).count() == 2 && !inside.contains(&None)
             })
+            .filter_map(|index| set_up_clipped(index, 1))
             .collect();
 
-        // Binning: each band lists the set-ups that overlap it, in order.
+        // Binning: each band lists the set-ups that overlap it, in drawing order.
+        // Set-up `s` is `firsts[s]` for s < n, else `seconds[s − n]`.
+        let n = triangles.len();
+        let setup = |s: u32| match firsts.get(s as usize) {
+            Some(first) => first.as_ref(),
+            None => seconds.get(s as usize - n),
+        };
         let bands = viewport.height.div_ceil(BAND_HEIGHT) as usize;
         let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
-        for (s, setup) in setups.iter().enumerate() {
-            let (first, end) = setup.rows;
-            for bin in
-                &mut bins[(first / BAND_HEIGHT) as usize..=((end - 1) / BAND_HEIGHT) as usize]
-            {
-                bin.push(s as u32);
+        let mut next_second = 0;
+        for (index, first) in firsts.iter().enumerate() {
+            let mut bin = |s: u32, rows: (u32, u32)| {
+                let (first, end) = rows;
+                for bin in
+                    &mut bins[(first / BAND_HEIGHT) as usize..=((end - 1) / BAND_HEIGHT) as usize]
+                {
+                    bin.push(s);
+                }
+            };
+            if let Some(first) = first {
+                bin(index as u32, first.rows);
+            }
+            while let Some(second) = seconds.get(next_second).filter(|s| s.triangle == index) {
+                bin((n + next_second) as u32, second.rows);
+                next_second += 1;
             }
         }
 
@@ -453,8 +517,7 @@ impl Rasterizer {
                     band as u32 * BAND_HEIGHT,
                     band as u32 * BAND_HEIGHT + (color.len() / width) as u32,
                 );
-                for &s in bin {
-                    let setup = &setups[s as usize];
+                for setup in bin.iter().filter_map(|&s| setup(s)) {
                     if perspective {
                         scan_convert::<V, P, F, true>(
                             setup, band_rows, width, color, depth, &fragment,

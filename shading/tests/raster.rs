@@ -676,3 +676,57 @@ fn triangles_with_an_index_out_of_range_or_no_area_are_skipped() {
     );
     assert!(image.pixels().iter().all(|&p| p == 0 || p == 3));
 }
+
+#[test]
+fn a_closed_sphere_with_back_faces_culled_covers_its_silhouette_once_without_holes() {
+    let vp = Viewport::new(96, 72);
+    let camera = Camera {
+        look_from: Vec3::new(0.3, 0.4, 3.0),
+        aspect: vp.aspect(),
+        ..Camera::default()
+    };
+    let sphere = shading::sphere::icosphere(3);
+    let m = camera.view_projection();
+    let vertices: Vec<_> = sphere
+        .positions
+        .iter()
+        .map(|&p| ClipVertex {
+            position: m * p.extend(1.0),
+            varying: (),
+        })
+        .collect();
+    let counts: Vec<AtomicU32> = (0..vp.width * vp.height)
+        .map(|_| AtomicU32::new(0))
+        .collect();
+    let mut image = FrameBuffer::new(vp.width, vp.height, ());
+    let r = Rasterizer {
+        culling: Culling::BackFaces,
+        ..Rasterizer::default()
+    };
+    r.draw(&mut image, &vertices, &sphere.triangles, |f| {
+        assert!(f.front_facing);
+        counts[(f.y * vp.width + f.x) as usize].fetch_add(1, Ordering::Relaxed);
+        None::<()>
+    });
+    // The polyhedron lies between radius 0.98 (its faces' inner sphere at level 3) and 1.
+    let ray_hits = |x: u32, y: u32, radius: f32| {
+        let d = camera.direction_through(vp, Viewport::pixel_centre(x, y));
+        let b = camera.look_from.dot(d);
+        b * b - (camera.look_from.length_squared() - radius * radius) >= 0.0
+    };
+    let mut inside = 0;
+    for y in 0..vp.height {
+        for x in 0..vp.width {
+            let c = counts[(y * vp.width + x) as usize].load(Ordering::Relaxed);
+            assert!(c <= 1, "({x}, {y}) written {c} times");
+            if ray_hits(x, y, 0.98) {
+                assert_eq!(c, 1, "hole at ({x}, {y})");
+                inside += 1;
+            }
+            if !ray_hits(x, y, 1.0) {
+                assert_eq!(c, 0, "({x}, {y}) outside the sphere");
+            }
+        }
+    }
+    assert!(inside > 1000, "the sphere covers {inside} pixels");
+}
