@@ -1,7 +1,10 @@
 //! # Section 5.2: shading polygon meshes
 //!
-//! Not written yet (issue #3). This crate will hold what the section covers:
-//! indexed triangle meshes (OBJ files, Newell's Bezier teapot, tessellated
+//! The section's subject is how a polygon mesh that approximates a curved
+//! surface is made to look curved. Read the modules in this order: the
+//! meshes and their vertex normals; the camera and the z-buffered scan-line
+//! rasterizer (the chapter's steps (2) and (3)); then the three shading
+//! methods. It covers indexed triangle meshes (OBJ files, Newell's Bezier teapot, tessellated
 //! spheres), vertex normals by averaging the face normals around a vertex
 //! (Fig. 5.13a), a camera with perspective projection, back-face culling and
 //! near-plane clipping, a z-buffered scan-line rasterizer that walks the edges
@@ -20,6 +23,10 @@
 //! | [`varying`] | the values a triangle interpolates (`Varying`) | | |
 //! | [`clip`] | clipping against the near plane, in clip space | | |
 //! | [`raster`] | step (3): the z-buffered scan-line rasterizer, its fill rule, perspective-correct or screen-linear interpolation, a per-fragment function | | Fig. 5.13b |
+//! | [`shade`] | what the three methods share: the lit [`Scene`], [`ShadingMode`], `render` | | table 5.1 |
+//! | [`flat`] | flat shading: one intensity per triangle | | Fig. 5.12 |
+//! | [`gouraud`] | Gouraud shading: intensities at the vertices, interpolated along edges and scan lines | | Fig. 5.14 |
+//! | [`phong_shading`] | Phong shading: normals interpolated and renormalised, lighting per pixel | | Fig. 5.16 |
 //! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | Fig. 5.13b | exercise 4 |
 
 pub mod mesh;
@@ -33,3 +40,11 @@ pub mod clip;
 pub mod polygon;
 pub mod raster;
 pub mod varying;
+
+pub mod flat;
+pub mod gouraud;
+pub mod phong_shading;
+pub mod shade;
+
+pub use mesh::Mesh;
+pub use shade::{Scene, ShadingMode};
