@@ -23,6 +23,7 @@
 //! [`Camera`] holds the knobs (where the eye is, where it looks, the field of
 //! view) and builds the matrices.
 
+use crate::mesh::Bounds;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
 /// Transforms a *point* by a 4×4 matrix: `p' = (M·(p, 1)).xyz / w`.
@@ -285,6 +286,46 @@ impl Camera {
         self.projection() * self.view()
     }
 
+    /// A camera that looks at the centre of `bounds` from `direction` and sees all of it.
+    ///
+    /// The eye is at `c + d·ŵ`: `c` the box's centre, `ŵ` = `direction`
+    /// normalised (from the centre *towards* the eye), and `d = r / sin(θ/2)`,
+    /// where `r` is half the box's diagonal (the radius of a sphere around the
+    /// box) and `θ` the narrower of the vertical field of view `vfov` (degrees)
+    /// and the horizontal one, `2·atan(aspect·tan(vfov/2))`. So the sphere, and
+    /// the box inside it, touches the frame at most, and nothing is clipped;
+    /// `near = d − r` and `far = d + r` hug it (the best use of the depth
+    /// buffer). y is up: `direction` must not be vertical, and the box must
+    /// have some size (`r > 0`).
+    ///
+    /// ```
+    /// use shading::camera::Camera;
+    /// use shading::mesh::Bounds;
+    /// use glam::Vec3;
+    /// let unit = Bounds { min: Vec3::splat(-1.0), max: Vec3::splat(1.0) };
+    /// let camera = Camera::framing(unit, Vec3::Z, 60.0, 1.0);
+    /// // r = √3 and sin 30° = 1/2: the eye is 2√3 in front of the centre.
+    /// assert!((camera.look_from - Vec3::new(0.0, 0.0, 2.0 * 3f32.sqrt())).length() < 1e-5);
+    /// assert!((camera.near - 3f32.sqrt()).abs() < 1e-5);
+    /// ```
+    pub fn framing(bounds: Bounds, direction: Vec3, vfov: f32, aspect: f32) -> Camera {
+        let w = direction.normalize();
+        debug_assert!(w.cross(Vec3::Y).length() > 1e-3, "direction must not be vertical");
+        let r = 0.5 * bounds.diagonal();
+        let half_vertical = 0.5 * vfov.to_radians();
+        let half_horizontal = (aspect * half_vertical.tan()).atan();
+        let d = r / half_vertical.min(half_horizontal).sin();
+        Camera {
+            look_from: bounds.centre() + d * w,
+            look_at: bounds.centre(),
+            vup: Vec3::Y,
+            vfov,
+            aspect,
+            near: d - r,
+            far: d + r,
+        }
+    }
+
     /// The unit world direction from the eye through the screen point `screen` of `viewport`.
     ///
     /// The inverse of the projection: the ray that the pixel at `screen`
@@ -345,6 +386,20 @@ mod tests {
             let p = camera.look_from + camera.direction_through(vp, Vec2::new(sx, sy)) * distance;
             let s = vp.to_screen(transform_point(&camera.view_projection(), p));
             prop_assert!((s.x - sx).abs() < 1e-2 && (s.y - sy).abs() < 1e-2, "{s} vs ({sx}, {sy})");
+        }
+
+        #[test]
+        fn a_framing_camera_sees_every_corner_of_the_box_inside_the_image_and_depth_range(
+            sx in 0.1f32..10.0, sy in 0.1f32..10.0, sz in 0.1f32..10.0,
+            dx in -1.0f32..1.0, dy in -0.9f32..0.9, vfov in 10.0f32..90.0, aspect in 0.5f32..2.5,
+        ) {
+            let bounds = crate::mesh::Bounds { min: Vec3::new(-1.0, 2.0, 3.0), max: Vec3::new(-1.0 + sx, 2.0 + sy, 3.0 + sz) };
+            let camera = Camera::framing(bounds, Vec3::new(dx, dy, 1.0), vfov, aspect);
+            for k in 0..8 {
+                let corner = Vec3::select(glam::BVec3::new(k & 1 != 0, k & 2 != 0, k & 4 != 0), bounds.max, bounds.min);
+                let ndc = transform_point(&camera.view_projection(), corner);
+                prop_assert!(ndc.abs().max_element() <= 1.0 + 1e-4, "corner {corner} at NDC {ndc}");
+            }
         }
 
         #[test]
