@@ -69,4 +69,9 @@ figures! {
     lighting / phong_terms = "../../lighting/examples/phong_terms.rs",
     lighting / phong_vs_blinn = "../../lighting/examples/phong_vs_blinn.rs",
     lighting / chart_sqrt = "../../lighting/examples/chart_sqrt.rs",
+    shading / fig5_12_flat = "../../shading/examples/fig5_12_flat.rs",
+    shading / fig5_14_gouraud = "../../shading/examples/fig5_14_gouraud.rs",
+    shading / fig5_16_phong = "../../shading/examples/fig5_16_phong.rs",
+    shading / table5_1_shading_lighting = "../../shading/examples/table5_1_shading_lighting.rs",
+    shading / chart_shading = "../../shading/examples/chart_shading.rs",
 }

@@ -16,7 +16,7 @@ const SECTIONS: [&str; 7] = [
 ];
 
 /// Examples that are tools rather than figures (they take command-line input).
-const NOT_FIGURES: [&str; 0] = [];
+const NOT_FIGURES: [&str; 1] = ["shading/frame_rate"];
 
 #[test]
 fn every_example_of_every_section_is_in_the_gallery() {
@@ -69,16 +69,20 @@ fn every_gallery_entry_has_a_figure_number_a_caption_and_a_unique_name() {
     }
 }
 
+/// The sections whose figures `cargo test` renders (each in well under a second at `opt-level = 1`).
+const RENDERED_SECTIONS: [&str; 2] = ["lighting", "shading"];
+
 #[test]
-fn the_lighting_figures_render_to_pngs_that_are_not_blank() {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("gallery_lighting");
-    std::fs::create_dir_all(&dir).unwrap();
+fn the_lighting_and_shading_figures_render_to_pngs_that_are_not_blank() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("gallery_figures");
     // Charts time their methods, and tests do not time things: only the figures here.
     for f in FIGURES
         .iter()
-        .filter(|f| f.section == "lighting" && !f.name.starts_with("chart_"))
+        .filter(|f| RENDERED_SECTIONS.contains(&f.section) && !f.name.starts_with("chart_"))
     {
-        let files = (f.render)(&dir).unwrap_or_else(|e| panic!("{} failed: {e}", f.name));
+        let section_dir = dir.join(f.section);
+        std::fs::create_dir_all(&section_dir).unwrap();
+        let files = (f.render)(&section_dir).unwrap_or_else(|e| panic!("{} failed: {e}", f.name));
         assert!(!files.is_empty(), "{} wrote nothing", f.name);
         for file in files {
             let img = image::open(&file).unwrap().to_rgb8();

@@ -10,9 +10,35 @@
 //! |---|---|---|---|
 //! | [`ray`] | rays P(t) = O + t·D | | |
 //! | [`hit`] | the hit record and the `Intersect` trait every shape implements | | |
+//! | [`aabb`] | axis-aligned boxes, the NaN-safe slab test, the `Bounded` trait every shape implements | | |
+//! | [`sphere`] | the sphere: naive quadratic, the chapter's geometric method (exercise 10), the precise default | | |
+//! | [`plane`] | the infinite plane, with in-plane (u, v) for the checker | | |
+//! | [`triangle`] | the triangle: the chapter's two steps (exercise 9), Möller-Trumbore, watertight | | |
+//! | [`mesh`] | a triangle mesh from `shading` with a simple BVH inside | | |
+//! | [`offset`] | self-intersection: `SHADOW_EPSILON` and the origin offset scaled to the point's magnitude | | |
+//! | [`camera`] | the viewing transform: eye, look-at, up, vertical field of view; the primary ray through a pixel | | |
+//! | [`tracer`] | Whitted's `RayTrace(R, ratio, depth)`: three exits, shadow rays, reflection, refraction, total internal reflection, area lights | (5.13)-(5.16) | |
+//! | [`ray_tree`] | the ray tree of one pixel as data, written as JSON | | Fig. 5.20 |
+//! | [`sampling`] | anti-aliasing: one ray, regular (ss3), adaptive and jittered supersampling; the SplitMix64 generator | | |
+//! | [`render`] | the whole image on all cores, with a progress bar | | |
+//! | [`scene`] | the JSON scene files of `shared/scenes` and the checker texture | | `render` command |
 
 pub mod hit;
 pub mod ray;
+
+pub mod aabb;
+pub mod mesh;
+pub mod offset;
+pub mod plane;
+pub mod sphere;
+pub mod triangle;
+
+pub mod camera;
+pub mod ray_tree;
+pub mod render;
+pub mod sampling;
+pub mod scene;
+pub mod tracer;
 
 pub use hit::{Hit, Intersect};
 pub use ray::Ray;

@@ -17,7 +17,10 @@ pub struct Ray {
 impl Ray {
     /// A ray from `origin` along the unit `direction`.
     pub fn new(origin: Vec3, direction: Vec3) -> Ray {
-        debug_assert!(direction.is_normalized(), "a ray's direction must be unit length");
+        debug_assert!(
+            direction.is_normalized(),
+            "a ray's direction must be unit length"
+        );
         Ray { origin, direction }
     }
 

@@ -286,43 +286,80 @@ impl Camera {
         self.projection() * self.view()
     }
 
-    /// A camera that looks at the centre of `bounds` from `direction` and sees all of it.
+    /// A camera that looks at the centre of `bounds` from `direction` and sees all of it, as large as it fits.
     ///
-    /// The eye is at `c + d·ŵ`: `c` the box's centre, `ŵ` = `direction`
-    /// normalised (from the centre *towards* the eye), and `d = r / sin(θ/2)`,
-    /// where `r` is half the box's diagonal (the radius of a sphere around the
-    /// box) and `θ` the narrower of the vertical field of view `vfov` (degrees)
-    /// and the horizontal one, `2·atan(aspect·tan(vfov/2))`. So the sphere, and
-    /// the box inside it, touches the frame at most, and nothing is clipped;
-    /// `near = d − r` and `far = d + r` hug it (the best use of the depth
-    /// buffer). y is up: `direction` must not be vertical, and the box must
-    /// have some size (`r > 0`).
+    /// The eye is at `c + d·w`: `c` the box's centre, `w` = `direction`
+    /// normalised (from the centre *towards* the eye), with the image axes
+    /// `r = normalize(vup × w)` (right) and `u = w × r` (up), y up. A corner
+    /// at offset `o` from the centre is at depth `d − o·w` in front of the
+    /// eye and is inside the frame when `|o·r| ≤ (d − o·w)·tan(θ_h/2)` and
+    /// `|o·u| ≤ (d − o·w)·tan(θ_v/2)`, with `θ_v = vfov` (degrees) and
+    /// `tan(θ_h/2) = aspect·tan(θ_v/2)`. So `d` is the smallest distance that
+    /// keeps all eight corners inside,
+    ///
+    /// `d = max over corners of  o·w + max(|o·r|/tan(θ_h/2), |o·u|/tan(θ_v/2))`,
+    ///
+    /// and `near`, `far` are the nearest and farthest corner's depth, moved
+    /// out by 1% so that rounding clips nothing: the box touches the frame on
+    /// one side and the depth range hugs it. Nothing inside the box is
+    /// clipped. `direction` must not be vertical, and the
+    /// box must have some size.
     ///
     /// ```
     /// use shading::camera::Camera;
     /// use shading::mesh::Bounds;
     /// use glam::Vec3;
     /// let unit = Bounds { min: Vec3::splat(-1.0), max: Vec3::splat(1.0) };
-    /// let camera = Camera::framing(unit, Vec3::Z, 60.0, 1.0);
-    /// // r = √3 and sin 30° = 1/2: the eye is 2√3 in front of the centre.
-    /// assert!((camera.look_from - Vec3::new(0.0, 0.0, 2.0 * 3f32.sqrt())).length() < 1e-5);
-    /// assert!((camera.near - 3f32.sqrt()).abs() < 1e-5);
+    /// let camera = Camera::framing(unit, Vec3::Z, 90.0, 1.0);
+    /// // tan 45° = 1: the front face's corners (o·w = 1, |o·u| = 1) need d = 2.
+    /// assert!((camera.look_from - Vec3::new(0.0, 0.0, 2.0)).length() < 1e-5);
+    /// assert!((camera.near - 0.99).abs() < 1e-5 && (camera.far - 3.03).abs() < 1e-5);
     /// ```
     pub fn framing(bounds: Bounds, direction: Vec3, vfov: f32, aspect: f32) -> Camera {
+        let vup = Vec3::Y;
         let w = direction.normalize();
-        debug_assert!(w.cross(Vec3::Y).length() > 1e-3, "direction must not be vertical");
-        let r = 0.5 * bounds.diagonal();
-        let half_vertical = 0.5 * vfov.to_radians();
-        let half_horizontal = (aspect * half_vertical.tan()).atan();
-        let d = r / half_vertical.min(half_horizontal).sin();
+        let r = vup.cross(w).normalize();
+        let u = w.cross(r);
+        debug_assert!(r.is_finite(), "direction must not be vertical");
+        let tan_v = (0.5 * vfov.to_radians()).tan();
+        let tan_h = aspect * tan_v;
+        let centre = bounds.centre();
+        let offsets = (0..8).map(|k| {
+            let corner = Vec3::new(
+                if k & 1 == 0 {
+                    bounds.min.x
+                } else {
+                    bounds.max.x
+                },
+                if k & 2 == 0 {
+                    bounds.min.y
+                } else {
+                    bounds.max.y
+                },
+                if k & 4 == 0 {
+                    bounds.min.z
+                } else {
+                    bounds.max.z
+                },
+            );
+            corner - centre
+        });
+        let d = offsets
+            .clone()
+            .map(|o| o.dot(w) + (o.dot(r).abs() / tan_h).max(o.dot(u).abs() / tan_v))
+            .fold(0.0, f32::max);
+        let depths = offsets.map(|o| d - o.dot(w));
+        let near = 0.99 * depths.clone().fold(f32::INFINITY, f32::min);
+        let far = 1.01 * depths.fold(0.0, f32::max);
+        debug_assert!(0.0 < near && near < far, "the box must have some size");
         Camera {
-            look_from: bounds.centre() + d * w,
-            look_at: bounds.centre(),
-            vup: Vec3::Y,
+            look_from: centre + d * w,
+            look_at: centre,
+            vup,
             vfov,
             aspect,
-            near: d - r,
-            far: d + r,
+            near,
+            far,
         }
     }
 

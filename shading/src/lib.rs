@@ -28,6 +28,7 @@
 //! | [`gouraud`] | Gouraud shading: intensities at the vertices, interpolated along edges and scan lines | | Fig. 5.14 |
 //! | [`phong_shading`] | Phong shading: normals interpolated and renormalised, lighting per pixel | | Fig. 5.16 |
 //! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | Fig. 5.13b | exercise 4 |
+//! | [`bench_scene`] | the rasterizer benchmark's exact scene (`shared/bench/raster.md`): camera in `f64`, Blinn-Phong per fragment, one frame | | `frame_rate`, `benches/raster.rs` |
 
 pub mod mesh;
 pub mod obj;
@@ -45,6 +46,8 @@ pub mod flat;
 pub mod gouraud;
 pub mod phong_shading;
 pub mod shade;
+
+pub mod bench_scene;
 
 pub use mesh::Mesh;
 pub use shade::{Scene, ShadingMode};

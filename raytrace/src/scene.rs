@@ -1,0 +1,944 @@
+//! Scene files: the JSON format of `shared/scenes/README.md`, read into a [`Tracer`].
+//!
+//! A scene file holds the image size, the camera, the render settings
+//! (MAXDEPTH, THRESHOLD, the epsilons, supersampling), the ambient light and
+//! the background, the lights, the materials in the chapter's terms
+//! (`color, Ka, Kd, Ks, n, ks, kt, eta`) and the objects (planes with an
+//! optional checker texture, spheres, OBJ meshes, Bezier patches). Its
+//! `conventions` block states every rule the renderer follows; this crate's
+//! [`crate::camera`], [`crate::tracer`] and [`crate::sampling`] implement
+//! them, and `tests/povray_reference.rs` checks the result against POV-Ray.
+//!
+//! Reading is strict, so that a typo cannot silently change the picture:
+//!
+//! - a key the reader does not know is an error naming it (`objects[2]:
+//!   unknown field `radus``), and so is a missing key, an unknown material
+//!   name, a number that is not finite, or a value out of range (a negative
+//!   radius, a zero normal, a field of view of 180°);
+//! - `description`, `conventions` and any key ending in `_note` or
+//!   `definition` are documentation, allowed anywhere and ignored;
+//! - every error names the file and the field, as `file: field: problem`
+//!   (a JSON syntax error names the line and column instead).
+//!
+//! Two small extensions beyond the README, both optional: a light of type
+//! `"area"` (`corner, edge_u, edge_v, samples_u, samples_v, intensity`, see
+//! [`AreaLight`]) and a `translation` beside `transform_to_world.matrix_rows`.
+//!
+//! `transform_to_world` maps the *file's* coordinates to the world:
+//! `world = M·p + translation`, with `M` given by its rows. For a `.bpt` file
+//! these are the file's z-up coordinates (shading's loader turns them y up;
+//! the reader undoes that first), so `matrix_rows: [[1,0,0],[0,0,1],[0,-1,0]]`
+//! stands a z-up teapot upright in the y-up world.
+
+use crate::camera::{Camera, ViewingTransform};
+use crate::hit::Hit;
+use crate::plane::Plane;
+use crate::ray_tree::RayNode;
+use crate::render::{RenderConfig, Rendered, render};
+use crate::sampling::Sampler;
+use crate::sphere::Sphere;
+use crate::tracer::{AreaLight, HitHook, Object, SurfaceAttributes, TraceSettings, Tracer, World};
+use glam::{Mat3, Mat4, Vec3};
+use lighting::{Color, Light, Material};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A scene file could not be read: which file, which field, and what is wrong.
+///
+/// Displayed as `file: field: problem`, or `file:line:column: problem` for a
+/// JSON syntax error.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    /// The scene file (or the name given for a string).
+    pub file: String,
+    /// Where in the JSON, e.g. `objects[2].radius` (empty for the whole file).
+    pub field: String,
+    /// The line and column of a syntax error, when known.
+    pub position: Option<(usize, usize)>,
+    /// What is wrong.
+    pub problem: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.position, self.field.is_empty()) {
+            (Some((line, column)), _) => {
+                write!(f, "{}:{line}:{column}: {}", self.file, self.problem)
+            }
+            (None, true) => write!(f, "{}: {}", self.file, self.problem),
+            (None, false) => write!(f, "{}: {}: {}", self.file, self.field, self.problem),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// `image`: the size of the picture.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImageSpec {
+    /// W, pixels.
+    pub width: u32,
+    /// H, pixels.
+    pub height: u32,
+}
+
+/// `camera.type`: the only projection the scene files use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraKind {
+    /// A pinhole camera (see [`crate::camera`]).
+    Perspective,
+}
+
+/// `camera`: the viewing transform's inputs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Always `"perspective"`.
+    #[serde(rename = "type")]
+    pub kind: CameraKind,
+    /// E.
+    pub eye: [f32; 3],
+    /// The point at the image centre.
+    pub look_at: [f32; 3],
+    /// The world's up.
+    pub up: [f32; 3],
+    /// Vertical field of view, degrees.
+    pub vfov_deg: f32,
+}
+
+/// `render.supersampling`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Supersampling {
+    /// One ray through each pixel centre.
+    None,
+    /// The 3 × 3 regular grid, box-averaged.
+    Ss3,
+}
+
+impl Supersampling {
+    /// The sampler that implements this setting.
+    pub fn sampler(self) -> Sampler {
+        match self {
+            Supersampling::None => Sampler::Centre,
+            Supersampling::Ss3 => Sampler::SS3,
+        }
+    }
+}
+
+/// `render`: the recursion's limits, the epsilons and the supersampling.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderSpec {
+    /// MAXDEPTH (the primary ray is level 1).
+    pub max_depth: u32,
+    /// THRESHOLD on the product of ks / kt along a path.
+    pub min_weight: f32,
+    /// Primary and secondary rays ignore hits closer than this.
+    pub ray_epsilon: f32,
+    /// Shadow rays ignore hits this close to either end.
+    pub shadow_epsilon: f32,
+    /// `"none"` or `"ss3"`.
+    pub supersampling: Supersampling,
+}
+
+/// One entry of `lights`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum LightSpec {
+    /// A point light; no attenuation with distance.
+    Point {
+        /// Where it is.
+        position: [f32; 3],
+        /// I_i, linear RGB.
+        intensity: [f32; 3],
+    },
+    /// A rectangle of `samples_u × samples_v` point lights ([`AreaLight`]).
+    Area {
+        /// One corner.
+        corner: [f32; 3],
+        /// The first edge from the corner.
+        edge_u: [f32; 3],
+        /// The second edge from the corner.
+        edge_v: [f32; 3],
+        /// Point lights along `edge_u`.
+        samples_u: u32,
+        /// Point lights along `edge_v`.
+        samples_v: u32,
+        /// The whole light's intensity.
+        intensity: [f32; 3],
+    },
+}
+
+/// One entry of `materials`, in the chapter's terms.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSpec {
+    /// C.
+    pub color: [f32; 3],
+    /// Ka.
+    #[serde(rename = "Ka")]
+    pub k_a: f32,
+    /// Kd.
+    #[serde(rename = "Kd")]
+    pub k_d: f32,
+    /// Ks (the highlight).
+    #[serde(rename = "Ks")]
+    pub k_s: f32,
+    /// n (the highlight's exponent).
+    pub n: f32,
+    /// ks (the reflected ray's weight; `Material::k_r`).
+    #[serde(rename = "ks")]
+    pub k_r: f32,
+    /// kt (the transmitted ray's weight).
+    #[serde(rename = "kt")]
+    pub k_t: f32,
+    /// η (index of refraction).
+    pub eta: f32,
+}
+
+impl MaterialSpec {
+    /// The lighting crate's material.
+    pub fn material(&self) -> Material {
+        Material {
+            color: Vec3::from_array(self.color),
+            k_a: self.k_a,
+            k_d: self.k_d,
+            k_s: self.k_s,
+            shininess: self.n,
+            k_r: self.k_r,
+            k_t: self.k_t,
+            eta: self.eta,
+        }
+    }
+}
+
+/// A plane's `texture`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TextureSpec {
+    /// The unit-cube checker ([`Checker`]).
+    Checker {
+        /// The colour where `floor(x) + floor(y) + floor(z)` is even.
+        color_a: [f32; 3],
+        /// The colour where it is odd.
+        color_b: [f32; 3],
+    },
+}
+
+/// `transform_to_world`: `world = M·p + translation` for the file's points `p`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransformSpec {
+    /// The 3 × 3 matrix M, row by row.
+    pub matrix_rows: [[f32; 3]; 3],
+    /// A translation after M (an extension of the README; default zero).
+    #[serde(default)]
+    pub translation: Option<[f32; 3]>,
+}
+
+impl TransformSpec {
+    /// The affine matrix `p ↦ M·p + translation`.
+    pub fn matrix(&self) -> Mat4 {
+        let m = Mat3::from_cols_array_2d(&self.matrix_rows).transpose();
+        let t = Vec3::from_array(self.translation.unwrap_or([0.0; 3]));
+        Mat4::from_cols(
+            m.x_axis.extend(0.0),
+            m.y_axis.extend(0.0),
+            m.z_axis.extend(0.0),
+            t.extend(1.0),
+        )
+    }
+}
+
+/// One entry of `objects`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObjectSpec {
+    /// An infinite plane through `point` with `normal` (need not be unit length).
+    Plane {
+        /// A point of the plane.
+        point: [f32; 3],
+        /// Its normal, the side called "out".
+        normal: [f32; 3],
+        /// A key of `materials`.
+        material: String,
+        /// An optional checker replacing the material's colour.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        texture: Option<TextureSpec>,
+    },
+    /// A sphere.
+    Sphere {
+        /// Its centre.
+        center: [f32; 3],
+        /// Its radius, > 0.
+        radius: f32,
+        /// A key of `materials`.
+        material: String,
+    },
+    /// A triangle mesh from an OBJ file (path relative to the scene file).
+    Mesh {
+        /// The OBJ file.
+        file: PathBuf,
+        /// From the file's coordinates to the world; identity if absent.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        transform_to_world: Option<TransformSpec>,
+        /// A key of `materials`.
+        material: String,
+    },
+    /// Bicubic Bezier patches from a `.bpt` file, tessellated (path relative to the scene file).
+    BezierPatches {
+        /// The `.bpt` file.
+        file: PathBuf,
+        /// From the file's (z-up) coordinates to the world.
+        transform_to_world: TransformSpec,
+        /// A key of `materials`.
+        material: String,
+    },
+}
+
+impl ObjectSpec {
+    /// The name of the object's material.
+    pub fn material(&self) -> &str {
+        match self {
+            ObjectSpec::Plane { material, .. }
+            | ObjectSpec::Sphere { material, .. }
+            | ObjectSpec::Mesh { material, .. }
+            | ObjectSpec::BezierPatches { material, .. } => material,
+        }
+    }
+}
+
+/// A whole scene file, as written (before it is checked and built).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// The scene's name (optional).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// The image size.
+    pub image: ImageSpec,
+    /// The camera.
+    pub camera: CameraSpec,
+    /// The render settings.
+    pub render: RenderSpec,
+    /// I_a.
+    pub ambient_light: [f32; 3],
+    /// The colour of rays that hit nothing.
+    pub background: [f32; 3],
+    /// The light sources.
+    pub lights: Vec<LightSpec>,
+    /// The materials by name.
+    pub materials: BTreeMap<String, MaterialSpec>,
+    /// The objects.
+    pub objects: Vec<ObjectSpec>,
+}
+
+/// Whether `key` is documentation: `description`, `conventions`, `…_note` or `…definition`.
+///
+/// ```
+/// use raytrace::scene::is_documentation;
+/// assert!(is_documentation("precision_note") && is_documentation("definition"));
+/// assert!(!is_documentation("radius"));
+/// ```
+pub fn is_documentation(key: &str) -> bool {
+    key == "description"
+        || key == "conventions"
+        || key.ends_with("_note")
+        || key.ends_with("definition")
+}
+
+/// Removes documentation keys from every JSON object in `value` (the keys of `materials` are names, not fields).
+fn strip_documentation(value: &mut Value, keys_are_names: bool) {
+    match value {
+        Value::Object(map) => {
+            if !keys_are_names {
+                map.retain(|key, _| !is_documentation(key));
+            }
+            for (key, v) in map.iter_mut() {
+                strip_documentation(v, !keys_are_names && key == "materials");
+            }
+        }
+        Value::Array(items) => items.iter_mut().for_each(|v| strip_documentation(v, false)),
+        _ => {}
+    }
+}
+
+/// The knobs of reading a scene that the file does not set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneConfig {
+    /// Quads per side of each Bezier patch when it is tessellated (`2n²` triangles per patch).
+    pub bezier_tessellation: u32,
+}
+
+impl Default for SceneConfig {
+    /// 16 × 16 quads per patch: 16,384 triangles for the teapot.
+    fn default() -> Self {
+        SceneConfig {
+            bezier_tessellation: 16,
+        }
+    }
+}
+
+/// A scene ready to render: the image size, the camera, the sampler and the tracer.
+#[derive(Debug)]
+pub struct Scene {
+    /// The scene's name, if the file gives one.
+    pub name: Option<String>,
+    /// W, pixels.
+    pub width: u32,
+    /// H, pixels.
+    pub height: u32,
+    /// The camera.
+    pub camera: Camera,
+    /// How each pixel's rays are placed (from `render.supersampling`).
+    pub sampler: Sampler,
+    /// The world and the recursion's settings.
+    pub tracer: Tracer,
+}
+
+impl Scene {
+    /// Reads and builds the scene file at `path`; see the module doc for the rules.
+    pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
+        Scene::load_with(path, &SceneConfig::default())
+    }
+
+    /// [`Scene::load`] with explicit [`SceneConfig`] knobs.
+    pub fn load_with(path: impl AsRef<Path>, config: &SceneConfig) -> Result<Scene, SceneError> {
+        let path = path.as_ref();
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+            file: name.clone(),
+            field: String::new(),
+            position: None,
+            problem: format!("cannot read the scene file: {e}"),
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        SceneFile::parse(&text, &name)?.build(&name, base, config)
+    }
+
+    /// Parses and builds scene text; `name` stands for the file in errors, `base` is the folder mesh paths are relative to.
+    ///
+    /// ```
+    /// use raytrace::scene::Scene;
+    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json")).unwrap();
+    /// let bad = text.replacen("\"radius\"", "\"radus\"", 1);
+    /// let e = Scene::from_json_str(&bad, "spheres.json", ".".as_ref()).unwrap_err();
+    /// assert_eq!(e.field, "objects[1]");
+    /// assert!(e.problem.contains("unknown field `radus`"), "{e}");
+    /// ```
+    pub fn from_json_str(text: &str, name: &str, base: &Path) -> Result<Scene, SceneError> {
+        SceneFile::parse(text, name)?.build(name, base, &SceneConfig::default())
+    }
+
+    /// The camera's frame for this scene's image size.
+    pub fn view(&self) -> ViewingTransform {
+        self.camera
+            .viewing_transform(self.width, self.height)
+            .expect("the camera was checked when the scene was built")
+    }
+
+    /// Renders the scene with its own sampler.
+    pub fn render(&self, config: &RenderConfig) -> Rendered {
+        render(&self.tracer, &self.view(), self.sampler, config)
+    }
+
+    /// The ray tree (Fig. 5.20) of the primary ray through the centre of pixel `(i, j)`.
+    pub fn pixel_ray_tree(&self, i: u32, j: u32) -> Option<RayNode> {
+        self.tracer.ray_tree(&self.view().pixel_centre_ray(i, j))
+    }
+}
+
+/// Builds a [`SceneError`] for `field`.
+fn error(file: &str, field: impl Into<String>, problem: impl Into<String>) -> SceneError {
+    SceneError {
+        file: file.to_owned(),
+        field: field.into(),
+        position: None,
+        problem: problem.into(),
+    }
+}
+
+impl SceneFile {
+    /// Parses scene text (JSON); `name` stands for the file in errors.
+    ///
+    /// Checks the keys (unknown, missing, documentation) and the types; the
+    /// values are checked by [`SceneFile::build`].
+    pub fn parse(text: &str, name: &str) -> Result<SceneFile, SceneError> {
+        let mut value: Value = serde_json::from_str(text).map_err(|e| SceneError {
+            file: name.to_owned(),
+            field: String::new(),
+            position: Some((e.line(), e.column())),
+            problem: format!("not valid JSON: {e}"),
+        })?;
+        strip_documentation(&mut value, false);
+        let Value::Object(mut top) = value else {
+            return Err(error(name, "", "a scene file is a JSON object"));
+        };
+        // Each part on its own, so that an error can name where it is.
+        let scene = SceneFile {
+            name: take_optional(&mut top, "name", name)?,
+            image: take(&mut top, "image", name)?,
+            camera: take(&mut top, "camera", name)?,
+            render: take(&mut top, "render", name)?,
+            ambient_light: take(&mut top, "ambient_light", name)?,
+            background: take(&mut top, "background", name)?,
+            lights: take_list(&mut top, "lights", name)?,
+            materials: take_map(&mut top, "materials", name)?,
+            objects: take_list(&mut top, "objects", name)?,
+        };
+        if let Some(key) = top.keys().next() {
+            return Err(error(name, key.clone(), format!("unknown field `{key}`")));
+        }
+        Ok(scene)
+    }
+
+    /// Checks every value (finite, in range, materials that exist) and builds the scene.
+    ///
+    /// `name` stands for the file in errors; `base` is the folder that mesh
+    /// files are relative to.
+    pub fn build(
+        &self,
+        name: &str,
+        base: &Path,
+        config: &SceneConfig,
+    ) -> Result<Scene, SceneError> {
+        let check = Validate::new(name);
+        let image = &self.image;
+        if image.width == 0 {
+            return Err(error(name, "image.width", "must be at least 1"));
+        }
+        if image.height == 0 {
+            return Err(error(name, "image.height", "must be at least 1"));
+        }
+
+        let c = &self.camera;
+        let camera = Camera {
+            eye: check.vec3("camera.eye", c.eye)?,
+            look_at: check.vec3("camera.look_at", c.look_at)?,
+            up: check.vec3("camera.up", c.up)?,
+            vfov_deg: check.range("camera.vfov_deg", c.vfov_deg, 0.0, 180.0, false)?,
+        };
+        camera
+            .viewing_transform(image.width, image.height)
+            .map_err(|p| error(name, "camera", p.to_string()))?;
+
+        let r = &self.render;
+        if r.max_depth == 0 {
+            return Err(error(
+                name,
+                "render.max_depth",
+                "must be at least 1 (the primary ray)",
+            ));
+        }
+        let settings = TraceSettings {
+            max_depth: r.max_depth,
+            min_weight: check.non_negative("render.min_weight", r.min_weight)?,
+            ray_epsilon: check.non_negative("render.ray_epsilon", r.ray_epsilon)?,
+            shadow_epsilon: check.non_negative("render.shadow_epsilon", r.shadow_epsilon)?,
+        };
+
+        let mut lights = Vec::new();
+        for (k, light) in self.lights.iter().enumerate() {
+            let field = |f: &str| format!("lights[{k}].{f}");
+            match *light {
+                LightSpec::Point {
+                    position,
+                    intensity,
+                } => lights.push(Light::Point {
+                    position: check.vec3(&field("position"), position)?,
+                    intensity: check.color(&field("intensity"), intensity)?,
+                }),
+                LightSpec::Area {
+                    corner,
+                    edge_u,
+                    edge_v,
+                    samples_u,
+                    samples_v,
+                    intensity,
+                } => {
+                    for (f, n) in [("samples_u", samples_u), ("samples_v", samples_v)] {
+                        if n == 0 {
+                            return Err(error(name, field(f), "must be at least 1"));
+                        }
+                    }
+                    let area = AreaLight {
+                        corner: check.vec3(&field("corner"), corner)?,
+                        edge_u: check.vec3(&field("edge_u"), edge_u)?,
+                        edge_v: check.vec3(&field("edge_v"), edge_v)?,
+                        samples_u,
+                        samples_v,
+                        intensity: check.color(&field("intensity"), intensity)?,
+                    };
+                    lights.extend(area.point_lights());
+                }
+            }
+        }
+
+        let mut materials = BTreeMap::new();
+        for (key, m) in &self.materials {
+            let field = |f: &str| format!("materials.{key}.{f}");
+            check.color(&field("color"), m.color)?;
+            for (f, v) in [
+                ("Ka", m.k_a),
+                ("Kd", m.k_d),
+                ("Ks", m.k_s),
+                ("n", m.n),
+                ("ks", m.k_r),
+                ("kt", m.k_t),
+            ] {
+                check.non_negative(&field(f), v)?;
+            }
+            check.range(&field("eta"), m.eta, 0.0, f32::INFINITY, false)?;
+            materials.insert(key.as_str(), m.material());
+        }
+
+        let mut objects = Vec::new();
+        for (k, spec) in self.objects.iter().enumerate() {
+            let field = |f: &str| format!("objects[{k}].{f}");
+            let material = *materials.get(spec.material()).ok_or_else(|| {
+                let known: Vec<&str> = materials.keys().copied().collect();
+                error(
+                    name,
+                    field("material"),
+                    format!(
+                        "unknown material `{}` (the scene defines: {})",
+                        spec.material(),
+                        known.join(", ")
+                    ),
+                )
+            })?;
+            let object = match spec {
+                ObjectSpec::Plane {
+                    point,
+                    normal,
+                    texture,
+                    ..
+                } => {
+                    let point = check.vec3(&field("point"), *point)?;
+                    let normal = check.vec3(&field("normal"), *normal)?;
+                    let unit = normal
+                        .try_normalize()
+                        .ok_or_else(|| error(name, field("normal"), "must not be zero"))?;
+                    let hook = match texture {
+                        Some(TextureSpec::Checker { color_a, color_b }) => {
+                            let checker = Checker {
+                                color_a: check.color(&field("texture.color_a"), *color_a)?,
+                                color_b: check.color(&field("texture.color_b"), *color_b)?,
+                                plane_axis: Checker::plane_axis(point, unit),
+                            };
+                            Some(Box::new(checker) as Box<dyn HitHook>)
+                        }
+                        None => None,
+                    };
+                    Object {
+                        shape: Box::new(Plane::new(point, unit)),
+                        material,
+                        hook,
+                    }
+                }
+                ObjectSpec::Sphere { center, radius, .. } => {
+                    let center = check.vec3(&field("center"), *center)?;
+                    let radius =
+                        check.range(&field("radius"), *radius, 0.0, f32::INFINITY, false)?;
+                    Object {
+                        shape: Box::new(Sphere::new(center, radius)),
+                        material,
+                        hook: None,
+                    }
+                }
+                ObjectSpec::Mesh {
+                    file,
+                    transform_to_world,
+                    ..
+                } => {
+                    let mesh = shading::Mesh::load_obj(base.join(file))
+                        .map_err(|e| error(name, field("file"), e.to_string()))?;
+                    let mesh = match transform_to_world {
+                        Some(t) => {
+                            mesh.transform(check.transform(&field("transform_to_world"), t)?)
+                        }
+                        None => mesh,
+                    };
+                    mesh_object(mesh, material)
+                }
+                ObjectSpec::BezierPatches {
+                    file,
+                    transform_to_world,
+                    ..
+                } => {
+                    let mesh = shading::Mesh::load_bpt(base.join(file), config.bezier_tessellation)
+                        .map_err(|e| error(name, field("file"), e.to_string()))?;
+                    let to_world =
+                        check.transform(&field("transform_to_world"), transform_to_world)?;
+                    mesh_object(mesh.transform(to_world * bpt_y_up_to_file()), material)
+                }
+            };
+            objects.push(object);
+        }
+
+        Ok(Scene {
+            name: self.name.clone(),
+            width: image.width,
+            height: image.height,
+            camera,
+            sampler: r.supersampling.sampler(),
+            tracer: Tracer {
+                world: World {
+                    objects,
+                    lights,
+                    ambient_light: check.color("ambient_light", self.ambient_light)?,
+                    background: check.color("background", self.background)?,
+                },
+                settings,
+            },
+        })
+    }
+}
+
+/// The rotation that undoes shading's `.bpt` loader turning the file y up: `(x, y, z) → (x, −z, y)`.
+fn bpt_y_up_to_file() -> Mat4 {
+    Mat4::from_mat3(Mat3::from_cols(Vec3::X, Vec3::Z, Vec3::NEG_Y))
+}
+
+/// A mesh as a traceable object, with vertex normals computed if the file has none.
+fn mesh_object(mesh: shading::Mesh, material: Material) -> Object {
+    let mesh = if mesh.normals.is_some() {
+        mesh
+    } else {
+        mesh.with_vertex_normals(shading::vertex_normals::NormalWeighting::Angle)
+    };
+    Object {
+        shape: Box::new(crate::mesh::TriangleMesh::new(mesh)),
+        material,
+        hook: None,
+    }
+}
+
+/// Takes the required `key` out of `map` and deserializes it, naming it in errors.
+fn take<T: DeserializeOwned>(
+    map: &mut Map<String, Value>,
+    key: &str,
+    file: &str,
+) -> Result<T, SceneError> {
+    let value = map
+        .remove(key)
+        .ok_or_else(|| error(file, key, format!("missing field `{key}`")))?;
+    serde_json::from_value(value).map_err(|e| error(file, key, e.to_string()))
+}
+
+/// Takes the optional `key` out of `map`.
+fn take_optional<T: DeserializeOwned>(
+    map: &mut Map<String, Value>,
+    key: &str,
+    file: &str,
+) -> Result<Option<T>, SceneError> {
+    match map.remove(key) {
+        None => Ok(None),
+        Some(value) => serde_json::from_value(value)
+            .map(Some)
+            .map_err(|e| error(file, key, e.to_string())),
+    }
+}
+
+/// Takes the list `key` out of `map`, each item deserialized on its own so errors name `key[k]`.
+fn take_list<T: DeserializeOwned>(
+    map: &mut Map<String, Value>,
+    key: &str,
+    file: &str,
+) -> Result<Vec<T>, SceneError> {
+    let Value::Array(items) = take::<Value>(map, key, file)? else {
+        return Err(error(file, key, "must be a list"));
+    };
+    items
+        .into_iter()
+        .enumerate()
+        .map(|(k, item)| {
+            serde_json::from_value(item)
+                .map_err(|e| error(file, format!("{key}[{k}]"), e.to_string()))
+        })
+        .collect()
+}
+
+/// Takes the map `key` out of `map`, each entry deserialized on its own so errors name `key.entry`.
+fn take_map<T: DeserializeOwned>(
+    map: &mut Map<String, Value>,
+    key: &str,
+    file: &str,
+) -> Result<BTreeMap<String, T>, SceneError> {
+    let Value::Object(entries) = take::<Value>(map, key, file)? else {
+        return Err(error(file, key, "must be an object of named entries"));
+    };
+    entries
+        .into_iter()
+        .map(|(name, item)| {
+            serde_json::from_value(item)
+                .map(|v| (name.clone(), v))
+                .map_err(|e| error(file, format!("{key}.{name}"), e.to_string()))
+        })
+        .collect()
+}
+
+/// Checks of values, each naming its field in the error.
+struct Validate<'a> {
+    file: &'a str,
+}
+
+impl<'a> Validate<'a> {
+    fn new(file: &'a str) -> Self {
+        Validate { file }
+    }
+
+    fn finite(&self, field: &str, v: f32) -> Result<f32, SceneError> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(error(
+                self.file,
+                field,
+                format!("is not a finite number ({v})"),
+            ))
+        }
+    }
+
+    fn vec3(&self, field: &str, v: [f32; 3]) -> Result<Vec3, SceneError> {
+        for (k, &c) in v.iter().enumerate() {
+            self.finite(&format!("{field}[{k}]"), c)?;
+        }
+        Ok(Vec3::from_array(v))
+    }
+
+    fn color(&self, field: &str, v: [f32; 3]) -> Result<Color, SceneError> {
+        let c = self.vec3(field, v)?;
+        if c.min_element() < 0.0 {
+            return Err(error(self.file, field, "a colour must not be negative"));
+        }
+        Ok(c)
+    }
+
+    fn non_negative(&self, field: &str, v: f32) -> Result<f32, SceneError> {
+        self.range(field, v, 0.0, f32::INFINITY, true)
+    }
+
+    /// `v` in `(low, high)`, or `[low, high)` when `include_low`.
+    fn range(
+        &self,
+        field: &str,
+        v: f32,
+        low: f32,
+        high: f32,
+        include_low: bool,
+    ) -> Result<f32, SceneError> {
+        let v = self.finite(field, v)?;
+        let above = if include_low { v >= low } else { v > low };
+        if above && v < high {
+            Ok(v)
+        } else {
+            let (open, high) = (
+                if include_low { "[" } else { "(" },
+                if high.is_finite() {
+                    high.to_string()
+                } else {
+                    "∞".into()
+                },
+            );
+            Err(error(
+                self.file,
+                field,
+                format!("must be in {open}{low}, {high}), got {v}"),
+            ))
+        }
+    }
+
+    fn transform(&self, field: &str, t: &TransformSpec) -> Result<Mat4, SceneError> {
+        for (r, row) in t.matrix_rows.iter().enumerate() {
+            self.vec3(&format!("{field}.matrix_rows[{r}]"), *row)?;
+        }
+        if let Some(tr) = t.translation {
+            self.vec3(&format!("{field}.translation"), tr)?;
+        }
+        let m = t.matrix();
+        let det = Mat3::from_mat4(m).determinant();
+        if det == 0.0 || !det.is_finite() {
+            return Err(error(
+                self.file,
+                format!("{field}.matrix_rows"),
+                "the matrix is not invertible",
+            ));
+        }
+        Ok(m)
+    }
+}
+
+/// The scene files' checker: the unit-cube checker in world coordinates.
+///
+/// `k = floor(x) + floor(y) + floor(z)`, each coordinate first increased by
+/// 10⁻¹⁰ as POV-Ray does (in f64); `color_a` where `k` is even, `color_b`
+/// where it is odd. On the plane `y = 0` it is the xz checker, and the cell
+/// `[0, 1) × [0, 1)` is `color_a`.
+///
+/// **Precision.** On an axis-aligned plane the coordinate across the plane
+/// is taken from the plane's definition, not from the hit point: the hit
+/// point's y on `y = 0`, computed in f32, is only accurate to about 10⁻⁷, so
+/// `floor(y)` would flip between 0 and −1 from pixel to pixel (a
+/// salt-and-pepper checker). The remaining difference from POV-Ray is at the
+/// cells' edges, where the f32 hit point's x or z lands on the other side of
+/// an integer than POV-Ray's f64 one (a pixel here and there, most at the
+/// horizon where one pixel covers many cells).
+///
+/// ```
+/// use raytrace::scene::Checker;
+/// use glam::Vec3;
+/// let c = Checker { color_a: Vec3::ONE, color_b: Vec3::ZERO, plane_axis: Some((1, 0.0)) };
+/// assert_eq!(c.color_at(Vec3::new(0.5, -1e-7, 0.5)), Vec3::ONE); // the y below 0 does not count
+/// assert_eq!(c.color_at(Vec3::new(1.5, 0.0, 0.5)), Vec3::ZERO);
+/// assert_eq!(c.color_at(Vec3::new(-0.5, 0.0, -0.5)), Vec3::ONE);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Checker {
+    /// The colour of the even cells.
+    pub color_a: Color,
+    /// The colour of the odd cells.
+    pub color_b: Color,
+    /// For a plane perpendicular to a world axis: that axis (0, 1, 2) and the
+    /// plane's coordinate along it, used in place of the hit point's.
+    pub plane_axis: Option<(usize, f32)>,
+}
+
+impl Checker {
+    /// The axis a plane through `point` with unit `normal` is perpendicular to, if any.
+    pub fn plane_axis(point: Vec3, normal: Vec3) -> Option<(usize, f32)> {
+        (0..3)
+            .find(|&k| normal[k].abs() == 1.0)
+            .map(|k| (k, point[k]))
+    }
+
+    /// The checker's colour at `point`.
+    pub fn color_at(&self, point: Vec3) -> Color {
+        let mut p = point.as_dvec3();
+        if let Some((axis, value)) = self.plane_axis {
+            p[axis] = f64::from(value);
+        }
+        let k = (p.x + 1e-10).floor() + (p.y + 1e-10).floor() + (p.z + 1e-10).floor();
+        if k.rem_euclid(2.0) == 0.0 {
+            self.color_a
+        } else {
+            self.color_b
+        }
+    }
+}
+
+impl HitHook for Checker {
+    fn attributes(&self, hit: &Hit, base: SurfaceAttributes) -> SurfaceAttributes {
+        SurfaceAttributes {
+            color: self.color_at(hit.point),
+            ..base
+        }
+    }
+}

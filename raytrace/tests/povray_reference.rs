@@ -1,0 +1,97 @@
+//! The external judge: `spheres.json` rendered by this crate against POV-Ray 3.7's rendering of it.
+//!
+//! `tests/reference/spheres.png` is POV-Ray's image (640×480, one ray per
+//! pixel centre, 16-bit linear values); `assets/spheres.json` is the scene,
+//! whose `conventions` block both renderers follow. The goal: PSNR ≥ 50 dB
+//! over the linear values, and at most 0.2 % of the pixels more than 1/255
+//! apart in some channel.
+//!
+//! Where the two differ, and why (the test prints both numbers; the pixels
+//! that differ are written to `target/povray_reference/diff.png`):
+//!
+//! - **the silhouettes of the mirror and the glass sphere**: a ray that grazes
+//!   a sphere hits it in one renderer and misses it in the other when the
+//!   discriminant is within rounding of zero; our f32 against POV-Ray's f64;
+//! - **refraction near the glass sphere's rim**: the transmitted ray's
+//!   direction amplifies the rounding of the normal (Snell's law is steep
+//!   near grazing incidence), and near the critical angle f32 can even find
+//!   total internal reflection where f64 does not (handled as POV-Ray does:
+//!   the mirror ray with weight 1, no ks ray);
+//! - **the checker's edges, above all at the horizon**: a hit point's x or z
+//!   computed in f32 lands on the other side of an integer than POV-Ray's,
+//!   and far away one pixel spans many cells, so the colour is either cell's
+//!   at random;
+//! - **shadow edges**: the shadow ray's test `shadow_epsilon < t < |L − P| −
+//!   shadow_epsilon` is the same in both, but P differs in the last bits, so
+//!   a pixel on the very edge of a shadow can flip.
+//!
+//! The shading itself (Blinn-Phong, the weights, the recursion rules)
+//! matches to a 16-bit step: the error is almost all in those few pixels.
+
+use raytrace::render::RenderConfig;
+use raytrace::scene::Scene;
+use std::path::Path;
+
+const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
+const REFERENCE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/spheres.png");
+
+/// PSNR of linear values in [0, 1]: `10·log10(1 / MSE)`.
+fn psnr(mse: f64) -> f64 {
+    10.0 * (1.0 / mse).log10()
+}
+
+#[test]
+fn spheres_json_matches_the_povray_reference_to_50_db() {
+    let scene = Scene::load(SCENE).expect("the bundled scene loads");
+    let ours = scene.render(&RenderConfig::default()).image;
+    let reference = image::open(REFERENCE)
+        .expect("the POV-Ray reference is in tests/reference")
+        .to_rgb16();
+    assert_eq!(
+        (ours.width(), ours.height()),
+        reference.dimensions(),
+        "the scene and the reference differ in size"
+    );
+
+    let mut squared = 0.0f64;
+    let mut far_apart = 0usize;
+    let mut diff = image::RgbImage::new(ours.width(), ours.height());
+    for ((x, y, p), q) in ours.enumerate_pixels().zip(reference.pixels()) {
+        let mut worst = 0.0f64;
+        for c in 0..3 {
+            let a = f64::from(p.0[c].clamp(0.0, 1.0));
+            let b = f64::from(q.0[c]) / 65535.0;
+            squared += (a - b) * (a - b);
+            worst = worst.max((a - b).abs());
+        }
+        if worst > 1.0 / 255.0 {
+            far_apart += 1;
+        }
+        let shade = (worst * 255.0 * 16.0).min(255.0) as u8;
+        diff.put_pixel(x, y, image::Rgb([shade, shade, shade]));
+    }
+    let pixels = (ours.width() * ours.height()) as usize;
+    let mse = squared / (3 * pixels) as f64;
+    let db = psnr(mse);
+    let share = far_apart as f64 / pixels as f64;
+
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("povray_reference");
+    std::fs::create_dir_all(&out).unwrap();
+    lighting::output::write_png_linear16(&ours, &out.join("ours.png")).unwrap();
+    diff.save(out.join("diff.png")).unwrap();
+    println!(
+        "spheres.json against POV-Ray: PSNR {db:.2} dB, {far_apart} of {pixels} pixels ({:.3} %) more than 1/255 apart",
+        100.0 * share
+    );
+    println!(
+        "our render: {}, differences (x16): {}",
+        out.join("ours.png").display(),
+        out.join("diff.png").display()
+    );
+    assert!(db >= 50.0, "PSNR {db:.2} dB is below 50 dB");
+    assert!(
+        share <= 0.002,
+        "{:.3} % of the pixels differ by more than 1/255 (at most 0.2 % allowed)",
+        100.0 * share
+    );
+}

@@ -1,0 +1,148 @@
+//! The benchmark scene of `shared/bench/raster.md`: the camera reproduces the
+//! file's table to the last bit, and the OBJ the example writes reads back as
+//! the same mesh.
+
+use shading::bench_scene::{BenchCamera, BenchScene, Up, benchmark_teapot, write_obj};
+use shading::clip::ClipVertex;
+use shading::mesh::Mesh;
+use shading::raster::FrameBuffer;
+
+fn asset(name: &str) -> Mesh {
+    Mesh::load_obj(format!("{}/assets/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+/// One row of raster.md's camera table: eye, look_at, D, near, far.
+struct Row {
+    eye: [f64; 3],
+    look_at: [f64; 3],
+    d: f64,
+    near: f64,
+    far: f64,
+}
+
+fn assert_camera_is(mesh: &Mesh, up: Up, (width, height): (u32, u32), row: Row) {
+    let c = BenchCamera::new(mesh, up, width, height).unwrap();
+    let what = format!("{width}x{height}");
+    assert_eq!(c.eye.to_array(), row.eye, "eye at {what}");
+    assert_eq!(c.look_at.to_array(), row.look_at, "look_at at {what}");
+    assert_eq!(
+        [c.distance, c.near, c.far],
+        [row.d, row.near, row.far],
+        "D, near, far at {what}"
+    );
+}
+
+#[test]
+#[allow(clippy::excessive_precision)]
+fn the_camera_reproduces_raster_md_table_bit_for_bit() {
+    let teapot = benchmark_teapot();
+    let look_at = [0.21675717830657959, 0.0, 1.5750000476837158];
+    assert_camera_is(
+        &teapot,
+        Up::Z,
+        (640, 480),
+        Row {
+            eye: [3.5922363044256365, -6.7509582522381137, 4.9504791738027727],
+            look_at,
+            d: 8.2682014964073538,
+            near: 4.1659884480162033,
+            far: 12.370414544798503,
+        },
+    );
+    assert_camera_is(
+        &teapot,
+        Up::Z,
+        (1920, 1080),
+        Row {
+            eye: [2.91990932137527, -5.4063042861373809, 4.2781521907524063],
+            look_at,
+            d: 6.6213434476291226,
+            near: 2.5191303992379721,
+            far: 10.723556496020272,
+        },
+    );
+    let lowpoly = asset("teapot-lowpoly.obj");
+    assert_camera_is(
+        &lowpoly,
+        Up::Y,
+        (640, 480),
+        Row {
+            eye: [16.865614112452153, 16.865614112452153, 33.731228224904307],
+            look_at: [0.0; 3],
+            d: 41.31214877419076,
+            near: 20.811647101118069,
+            far: 61.812650447263451,
+        },
+    );
+    assert_camera_is(
+        &lowpoly,
+        Up::Y,
+        (1920, 1080),
+        Row {
+            eye: [13.506795239623996, 13.506795239623996, 27.013590479247991],
+            look_at: [0.0; 3],
+            d: 33.084756397331631,
+            near: 12.58425472425894,
+            far: 53.585258070404322,
+        },
+    );
+    let bunny = asset("bunny.obj");
+    for size in [(640, 480), (1920, 1080)] {
+        assert_camera_is(
+            &bunny,
+            Up::Y,
+            size,
+            Row {
+                eye: [7.4339391993721282, 12.264551159868882, 14.917906365243585],
+                look_at: [
+                    -0.0048124790191650391,
+                    4.8257994814775884,
+                    0.040403008460998535,
+                ],
+                d: 18.221145935330622,
+                near: 10.342554967428597,
+                far: 26.099736903232646,
+            },
+        );
+    }
+}
+
+#[test]
+fn the_written_obj_reads_back_as_the_same_mesh() {
+    let teapot = benchmark_teapot();
+    let mut text = Vec::new();
+    write_obj(&teapot, &mut text).unwrap();
+    let back = Mesh::from_obj_str(std::str::from_utf8(&text).unwrap(), "teapot.obj").unwrap();
+    // `%.9g` reads back every f32 exactly. The reader numbers the vertices in the
+    // order the faces first use them, so compare triangle by triangle, corner by corner.
+    assert_eq!(back.triangle_count(), teapot.triangle_count());
+    let corners = |m: &Mesh| -> Vec<_> {
+        let normals = m.normals.as_ref().unwrap();
+        m.triangles
+            .iter()
+            .flatten()
+            .map(|&i| (m.positions[i as usize], normals[i as usize]))
+            .collect()
+    };
+    assert_eq!(corners(&back), corners(&teapot));
+}
+
+#[test]
+fn the_bunny_frame_is_the_same_bit_for_bit_on_one_and_two_threads() {
+    let scene = BenchScene::new(asset("bunny.obj"), Up::Y, 160, 120).unwrap();
+    let render = |threads: usize| {
+        let mut image = FrameBuffer::new(160, 120, [0u8; 4]);
+        let mut vertices: Vec<ClipVertex<_>> = Vec::new();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| scene.frame(&mut image, &mut vertices));
+        image.pixels().to_vec()
+    };
+    let one = render(1);
+    assert_eq!(one, render(2));
+    // The mesh fills most of the frame: the bunny covers a good part of the image.
+    let covered = one.iter().filter(|&&p| p != [26, 26, 31, 255]).count();
+    assert!(covered > 160 * 120 / 5, "only {covered} pixels covered");
+}
