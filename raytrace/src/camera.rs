@@ -136,10 +136,13 @@ impl Camera {
         let w = (self.look_at.as_dvec3() - eye)
             .try_normalize()
             .ok_or(CameraProblem::EyeAtLookAt)?;
-        let u = w
-            .cross(self.up.as_dvec3())
-            .try_normalize()
-            .ok_or(CameraProblem::UpParallelToView)?;
+        // `up` within rounding of the view direction gives a "right" of rounding noise.
+        let up = self.up.as_dvec3();
+        let right = w.cross(up);
+        if !(right.length() > 1e-6 * up.length()) {
+            return Err(CameraProblem::UpParallelToView);
+        }
+        let u = right.normalize();
         let v = u.cross(w);
         let span = 2.0 * (0.5 * f64::from(self.vfov_deg).to_radians()).tan();
         Ok(ViewingTransform {

@@ -74,23 +74,87 @@ fn measure(what: &str, setup: &Setup) -> [f64; 3] {
     })
 }
 
-fn sphere_scene(shift: Vec3, c: Vec3, r: f32) -> [f64; 3] {
-    let sphere = Sphere::new(shift + c, r);
-    let setup = Setup { shape: &sphere, eye: shift, aim: sphere.center, light: shift + Vec3::new(5.0, 6.0, 2.0) };
+/// A sphere of radius 1.3 five units in front of the eye, lit from the upper right.
+fn sphere_scene(shift: Vec3) -> [f64; 3] {
+    let sphere = Sphere::new(shift + Vec3::new(0.5, 0.2, -5.0), 1.3);
+    let setup = Setup {
+        shape: &sphere,
+        eye: shift,
+        aim: sphere.center,
+        light: shift + Vec3::new(5.0, 6.0, 2.0),
+    };
     measure(&format!("sphere at {shift}"), &setup)
 }
 
+/// A plane tilted about 20° from the horizontal, seen from above, lit from above.
 fn plane_scene(shift: Vec3) -> [f64; 3] {
     let plane = Plane::new(shift + Vec3::new(0.0, -1.0, 0.0), Vec3::new(0.3, 1.0, 0.2));
-    let setup = Setup { shape: &plane, eye: shift + Vec3::new(0.0, 1.0, 3.0), aim: shift + Vec3::new(0.0, -1.0, -2.0), light: shift + Vec3::new(-3.0, 8.0, 1.0) };
+    let setup = Setup {
+        shape: &plane,
+        eye: shift + Vec3::new(0.0, 1.0, 3.0),
+        aim: shift + Vec3::new(0.0, -1.0, -2.0),
+        light: shift + Vec3::new(-3.0, 8.0, 1.0),
+    };
     measure(&format!("tilted plane at {shift}"), &setup)
 }
 
+/// Far from the origin: one ulp of 10⁴ is 2⁻¹⁰ ≈ 10⁻³, ten times `SHADOW_EPSILON`.
+const FAR: [Vec3; 2] = [Vec3::splat(1.0e4), Vec3::new(1.0e4, -3.0e3, 7.0e3)];
+
 #[test]
-fn explore() {
-    for shift in [Vec3::ZERO, Vec3::splat(1.0e4), Vec3::new(1.0e4, -3.0e3, 7.0e3), Vec3::splat(1.0e3)] {
-        for (c, r) in [(Vec3::new(0.3, 0.2, -4.0), 1.0), (Vec3::new(0.5, 0.2, -5.0), 1.3), (Vec3::new(0.5, 0.2, -3.0), 0.7), (Vec3::new(1.5, 2.2, -7.0), 1.1), (Vec3::new(0.5, 0.2, -9.0), 1.3)] {
-        sphere_scene(shift, c, r); }
-        plane_scene(shift);
+fn shadow_rays_from_f32_hit_points_hit_their_own_surface_without_an_offset() {
+    let [sphere, ..] = sphere_scene(Vec3::ZERO);
+    let [plane, ..] = plane_scene(Vec3::ZERO);
+    // Measured: 50.8% of 3316 points on the sphere, 37.5% of 3600 on the plane.
+    assert!(sphere > 0.1 && plane > 0.1, "{sphere}, {plane}");
+}
+
+#[test]
+fn the_fixed_shadow_epsilon_removes_the_acne_near_the_origin() {
+    let [_, sphere, _] = sphere_scene(Vec3::ZERO);
+    let [_, plane, _] = plane_scene(Vec3::ZERO);
+    assert_eq!((sphere, plane), (0.0, 0.0));
+}
+
+#[test]
+fn the_fixed_shadow_epsilon_fails_at_coordinates_of_ten_thousand() {
+    for shift in FAR {
+        let [none, sphere, _] = sphere_scene(shift);
+        assert!(none > 0.1, "{none}");
+        let [none, plane, _] = plane_scene(shift);
+        assert!(none > 0.1, "{none}");
+        // Measured: 43.2% and 40.0% on the sphere, 45.1% and 26.3% on the plane.
+        assert!(sphere > 0.1 && plane > 0.1, "{shift}: {sphere}, {plane}");
+    }
+}
+
+#[test]
+fn the_offset_scaled_to_the_hit_points_magnitude_removes_the_acne_near_and_far() {
+    for shift in [Vec3::ZERO, Vec3::splat(1.0e3)].into_iter().chain(FAR) {
+        let [_, _, sphere] = sphere_scene(shift);
+        let [_, _, plane] = plane_scene(shift);
+        assert_eq!((sphere, plane), (0.0, 0.0), "{shift}");
+    }
+}
+
+#[test]
+fn a_ray_spawned_into_a_sphere_hits_its_far_side_not_the_point_it_leaves() {
+    for shift in [Vec3::ZERO].into_iter().chain(FAR) {
+        let sphere = Sphere::new(shift + Vec3::new(0.0, 0.0, -5.0), 1.0);
+        for i in 0..100 {
+            let target = sphere.center + Vec3::new(0.009 * i as f32 - 0.45, 0.3, 0.0);
+            let ray = Ray::new(shift, (target - shift).normalize());
+            let hit = sphere.intersect(&ray, 0.0, f32::INFINITY).unwrap();
+            // Straight on, as a refracted ray with eta = 1 would go.
+            let inside = spawn_ray(hit.point, hit.normal, ray.direction);
+            let far = sphere.intersect(&inside, 0.0, f32::INFINITY).unwrap();
+            let roots = sphere.roots(&ray).unwrap();
+            let chord = roots.far - roots.near;
+            // It leaves from the far side of the sphere, not from where it entered
+            // (at 10⁴ the origin moved by up to 0.25 along the normal: 256 ulps).
+            let off_surface = ((far.point - sphere.center).length() - sphere.radius).abs();
+            assert!(off_surface < 2e-3, "{shift}: {off_surface}");
+            assert!(far.t > 0.5 * chord, "{shift}: {} vs {chord}", far.t);
+        }
     }
 }
