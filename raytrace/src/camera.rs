@@ -139,7 +139,7 @@ impl Camera {
         // `up` within rounding of the view direction gives a "right" of rounding noise.
         let up = self.up.as_dvec3();
         let right = w.cross(up);
-        if !(right.length() > 1e-6 * up.length()) {
+        if !right.is_finite() || right.length() <= 1e-6 * up.length() {
             return Err(CameraProblem::UpParallelToView);
         }
         let u = right.normalize();

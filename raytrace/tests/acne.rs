@@ -69,7 +69,10 @@ fn acne(setup: &Setup, remedy: Remedy) -> (f64, usize) {
 fn measure(what: &str, setup: &Setup) -> [f64; 3] {
     [Remedy::None, Remedy::FixedEpsilon, Remedy::ScaledOffset].map(|remedy| {
         let (fraction, lit) = acne(setup, remedy);
-        println!("{what}, {remedy:?}: {:.1}% of {lit} lit points shadow themselves", 100.0 * fraction);
+        println!(
+            "{what}, {remedy:?}: {:.1}% of {lit} lit points shadow themselves",
+            100.0 * fraction
+        );
         fraction
     })
 }

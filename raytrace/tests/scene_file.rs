@@ -78,16 +78,26 @@ fn a_missing_key_is_an_error_that_names_it() {
 
     let mut no_fov = spheres();
     no_fov["camera"].as_object_mut().unwrap().remove("vfov_deg");
-    assert!(error_of(&no_fov).problem.contains("missing field `vfov_deg`"));
+    assert!(
+        error_of(&no_fov)
+            .problem
+            .contains("missing field `vfov_deg`")
+    );
 
     let mut no_radius = spheres();
-    no_radius["objects"][1].as_object_mut().unwrap().remove("radius");
+    no_radius["objects"][1]
+        .as_object_mut()
+        .unwrap()
+        .remove("radius");
     let e = error_of(&no_radius);
     assert_eq!(e.field, "objects[1]");
     assert!(e.problem.contains("missing field `radius`"), "{e}");
 
     let mut no_kt = spheres();
-    no_kt["materials"]["mirror"].as_object_mut().unwrap().remove("kt");
+    no_kt["materials"]["mirror"]
+        .as_object_mut()
+        .unwrap()
+        .remove("kt");
     let e = error_of(&no_kt);
     assert_eq!(e.field, "materials.mirror");
     assert!(e.problem.contains("missing field `kt`"), "{e}");
@@ -117,15 +127,26 @@ fn a_number_that_is_not_finite_is_an_error_that_names_the_field() {
     assert_eq!(error_of(&light).field, "lights[0].intensity[0]");
 }
 
+/// A change that makes a scene invalid.
+type Breakage = fn(&mut Value);
+
 #[test]
 fn values_out_of_range_are_errors_that_name_the_field() {
-    let cases: [(&str, fn(&mut Value)); 7] = [
-        ("objects[1].radius", |s| s["objects"][1]["radius"] = json!(-0.8)),
-        ("objects[0].normal", |s| s["objects"][0]["normal"] = json!([0, 0, 0])),
-        ("camera.vfov_deg", |s| s["camera"]["vfov_deg"] = json!(180.0)),
+    let cases: [(&str, Breakage); 7] = [
+        ("objects[1].radius", |s| {
+            s["objects"][1]["radius"] = json!(-0.8)
+        }),
+        ("objects[0].normal", |s| {
+            s["objects"][0]["normal"] = json!([0, 0, 0])
+        }),
+        ("camera.vfov_deg", |s| {
+            s["camera"]["vfov_deg"] = json!(180.0)
+        }),
         ("camera", |s| s["camera"]["up"] = json!([0.0, -0.9, -7.0])),
         ("render.max_depth", |s| s["render"]["max_depth"] = json!(0)),
-        ("materials.glass.eta", |s| s["materials"]["glass"]["eta"] = json!(0.0)),
+        ("materials.glass.eta", |s| {
+            s["materials"]["glass"]["eta"] = json!(0.0)
+        }),
         ("image.width", |s| s["image"]["width"] = json!(0)),
     ];
     for (field, break_it) in cases {

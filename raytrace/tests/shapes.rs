@@ -78,7 +78,10 @@ fn rays_towards(sphere: &Sphere, origin: Vec3, from: f32, to: f32, n: usize) -> 
 
 /// Scores the three methods on `rays`, printing the numbers.
 fn scores(what: &str, sphere: &Sphere, rays: &[Ray]) -> [Score; 3] {
-    let hits = rays.iter().filter(|r| reference_roots(sphere, r).is_some()).count();
+    let hits = rays
+        .iter()
+        .filter(|r| reference_roots(sphere, r).is_some())
+        .count();
     METHODS.map(|(name, method)| {
         let s = score(sphere, rays, method);
         println!(
@@ -100,7 +103,10 @@ fn a_unit_sphere_ten_thousand_units_away_defeats_the_naive_quadratic_and_the_geo
     let rays = rays_towards(&sphere, Vec3::ZERO, 0.0, 1.0, 1000);
     let [naive, geometric, precise] = scores("unit sphere at 1e4", &sphere, &rays);
     // Measured: 1.0, 0.97 (a whole radius off) and 5.8e-4 (ulp(1e4) = 9.8e-4).
-    assert!(naive.worst > 0.5 && geometric.worst > 0.5, "{naive:?} {geometric:?}");
+    assert!(
+        naive.worst > 0.5 && geometric.worst > 0.5,
+        "{naive:?} {geometric:?}"
+    );
     assert!(precise.worst < 1e-3, "{precise:?}");
     assert_eq!(precise.lost, 0);
 
@@ -108,7 +114,10 @@ fn a_unit_sphere_ten_thousand_units_away_defeats_the_naive_quadratic_and_the_geo
     let rays = rays_towards(&sphere, Vec3::ZERO, 0.9, 1.1, 1000);
     let [naive, geometric, precise] = scores("unit sphere at 1e4, near tangent", &sphere, &rays);
     // Measured: both hit all 500 rays that pass outside the sphere; the precise form none.
-    assert!(naive.false_hits > 250 && geometric.false_hits > 250, "{naive:?} {geometric:?}");
+    assert!(
+        naive.false_hits > 250 && geometric.false_hits > 250,
+        "{naive:?} {geometric:?}"
+    );
     assert_eq!((precise.false_hits, precise.lost), (0, 0));
 }
 
@@ -118,7 +127,10 @@ fn near_tangent_rays_lose_their_hit_on_a_sphere_a_thousand_units_away() {
     let rays = rays_towards(&sphere, Vec3::ZERO, 0.9, 1.1, 1000);
     let [naive, geometric, precise] = scores("unit sphere at 1e3, near tangent", &sphere, &rays);
     // Measured: 41 and 240 of the 500 hits lost; none.
-    assert!(naive.lost >= 10 && geometric.lost >= 100, "{naive:?} {geometric:?}");
+    assert!(
+        naive.lost >= 10 && geometric.lost >= 100,
+        "{naive:?} {geometric:?}"
+    );
     assert_eq!((precise.lost, precise.false_hits), (0, 0));
     assert!(precise.worst < 1e-3, "{precise:?}");
 }
@@ -131,13 +143,19 @@ fn a_tiny_sphere_gets_a_fifth_of_its_radius_wrong_with_the_naive_forms() {
     let rays = rays_towards(&sphere, Vec3::ZERO, 0.0, 1.0, 1000);
     let [naive, geometric, precise] = scores("r = 1e-3 at 1", &sphere, &rays);
     // Measured: 2.1e-4 and 2.1e-4 (21% of r), 1.0e-7 (0.01% of r).
-    assert!(naive.worst > 5e-5 && geometric.worst > 5e-5, "{naive:?} {geometric:?}");
+    assert!(
+        naive.worst > 5e-5 && geometric.worst > 5e-5,
+        "{naive:?} {geometric:?}"
+    );
     assert!(precise.worst < 1e-6, "{precise:?}");
 
     let rays = rays_towards(&sphere, Vec3::ZERO, 0.9, 1.1, 1000);
     let [naive, geometric, precise] = scores("r = 1e-3 at 1, near tangent", &sphere, &rays);
     // Measured: 33 and 321 false hits among 500 misses; none.
-    assert!(naive.false_hits >= 5 && geometric.false_hits >= 50, "{naive:?} {geometric:?}");
+    assert!(
+        naive.false_hits >= 5 && geometric.false_hits >= 50,
+        "{naive:?} {geometric:?}"
+    );
     assert_eq!((precise.false_hits, precise.lost), (0, 0));
 }
 
@@ -163,7 +181,8 @@ fn the_bvh_finds_the_same_nearest_hit_as_testing_every_triangle() {
     let mut hits = 0;
     for j in 0..24 {
         for i in 0..24 {
-            let target = bounds.min + bounds.extent() * Vec3::new(i as f32 / 23.0, j as f32 / 23.0, 0.5);
+            let target =
+                bounds.min + bounds.extent() * Vec3::new(i as f32 / 23.0, j as f32 / 23.0, 0.5);
             let ray = Ray::new(eye, (target - eye).normalize());
             let fast = teapot.intersect(&ray, 0.0, f32::INFINITY);
             let slow = teapot.intersect_brute_force(&ray, 0.0, f32::INFINITY);
