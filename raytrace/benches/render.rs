@@ -4,7 +4,7 @@
 //! machine the scene's README was written on; the target is half of
 //! that on one thread, and less again on all cores.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_main};
 use raytrace::render::RenderConfig;
 use raytrace::scene::Scene;
 
@@ -25,5 +25,10 @@ fn spheres(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, spheres);
-criterion_main!(benches);
+/// `criterion_group!` writes an undocumented `pub fn`; a private module keeps
+/// it out of the `missing_docs` lint.
+mod groups {
+    use super::spheres;
+    criterion::criterion_group!(benches, spheres);
+}
+criterion_main!(groups::benches);

@@ -6,27 +6,34 @@
 //! over the linear values, and at most 0.2 % of the pixels more than 1/255
 //! apart in some channel.
 //!
-//! Where the two differ, and why (the test prints both numbers; the pixels
-//! that differ are written to `target/povray_reference/diff.png`):
+//! Measured (f32 tracer, f64 primary-ray directions): PSNR 63.8 dB, 47 of
+//! 307,200 pixels (0.015 %) more than 1/255 apart. Where the two differ, and
+//! why (the test prints both numbers and writes the differences, ×16, to
+//! `target/tmp/povray_reference/diff.png`):
 //!
-//! - **the silhouettes of the mirror and the glass sphere**: a ray that grazes
-//!   a sphere hits it in one renderer and misses it in the other when the
-//!   discriminant is within rounding of zero; our f32 against POV-Ray's f64;
-//! - **refraction near the glass sphere's rim**: the transmitted ray's
-//!   direction amplifies the rounding of the normal (Snell's law is steep
-//!   near grazing incidence), and near the critical angle f32 can even find
-//!   total internal reflection where f64 does not (handled as POV-Ray does:
-//!   the mirror ray with weight 1, no ks ray);
-//! - **the checker's edges, above all at the horizon**: a hit point's x or z
-//!   computed in f32 lands on the other side of an integer than POV-Ray's,
-//!   and far away one pixel spans many cells, so the colour is either cell's
-//!   at random;
-//! - **shadow edges**: the shadow ray's test `shadow_epsilon < t < |L − P| −
-//!   shadow_epsilon` is the same in both, but P differs in the last bits, so
-//!   a pixel on the very edge of a shadow can flip.
+//! - **the horizon** (row 150, where the floor is hit 10⁴ units away). With
+//!   the primary ray computed in f32, `w + s·R + t·U` cancels there (its y is
+//!   ~10⁻⁴, the difference of two numbers near 0.17), the floor's hit point
+//!   is off by a unit or more and the checker's cells come out at random:
+//!   342 pixels, 95 % of the squared error, 52.3 dB. Computing the camera
+//!   frame and the ray direction in f64 and rounding once to f32
+//!   ([`raytrace::camera::ViewingTransform`]) leaves 14 of them: pixels where
+//!   a cell's edge passes within f32's rounding of the hit point.
+//! - **the checker's edges seen in the mirror and through the glass** (about
+//!   30 pixels): long paths (up to 8 levels inside the glass sphere) whose
+//!   last hit is a far-away floor point on a cell's edge; the f32 directions
+//!   after several reflections and refractions land it in the other cell.
+//! - **refraction at the glass sphere's rim**: near grazing incidence
+//!   Snell's law amplifies the rounding of the normal; near the critical
+//!   angle f32 could even find total internal reflection where f64 does not
+//!   (handled as POV-Ray does: the mirror ray with weight 1, no ks ray). Few
+//!   of the 47 pixels are there.
+//! - **shadow epsilon**: the same test in both renderers
+//!   (`shadow_epsilon < t < |L − P| − shadow_epsilon`); no shadow edge
+//!   differs visibly.
 //!
 //! The shading itself (Blinn-Phong, the weights, the recursion rules)
-//! matches to a 16-bit step: the error is almost all in those few pixels.
+//! matches POV-Ray to a 16-bit step everywhere else.
 
 use raytrace::render::RenderConfig;
 use raytrace::scene::Scene;

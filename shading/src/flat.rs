@@ -16,6 +16,7 @@ use rayon::prelude::*;
 /// Renders `scene` flat shaded: the lighting model at each triangle's centroid with its face normal.
 ///
 /// Zero-area triangles (which cover no pixel) get black.
+// ANCHOR: flat
 pub fn flat(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Color>) {
     let mesh = scene.mesh;
     let eye = camera.look_from;
@@ -43,3 +44,4 @@ pub fn flat(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Color>) {
         Some(intensities[f.triangle])
     });
 }
+// ANCHOR_END: flat

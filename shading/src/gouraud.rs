@@ -28,6 +28,7 @@ use rayon::prelude::*;
 ///
 /// # Panics
 /// If the mesh has no vertex normals (see [`Scene::normals`]).
+// ANCHOR: gouraud
 pub fn gouraud(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Color>) {
     let mesh = scene.mesh;
     let normals = scene.normals();
@@ -48,3 +49,4 @@ pub fn gouraud(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Color>) 
     };
     rasterizer.draw(target, &vertices, &mesh.triangles, |f| Some(f.varying));
 }
+// ANCHOR_END: gouraud

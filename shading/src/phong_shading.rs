@@ -21,6 +21,7 @@ use lighting::Color;
 /// # Panics
 /// If the mesh has no vertex normals (see [`Scene::normals`]).
 #[doc(alias = "normal interpolation")]
+// ANCHOR: phong_shading
 pub fn phong_shading(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Color>) {
     let mesh = scene.mesh;
     let normals = scene.normals();
@@ -41,3 +42,4 @@ pub fn phong_shading(scene: &Scene, camera: &Camera, target: &mut FrameBuffer<Co
         Some(scene.illuminate(position, normal, eye))
     });
 }
+// ANCHOR_END: phong_shading

@@ -20,6 +20,7 @@ use glam::Vec3;
 
 /// How the face normals around a vertex are weighted when they are averaged (Fig. 5.13a).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+// ANCHOR: normal_weighting
 pub enum NormalWeighting {
     /// Every face the same, `w_f = 1`: the chapter's plain average.
     Plain,
@@ -28,6 +29,7 @@ pub enum NormalWeighting {
     /// Each face by its interior angle at the vertex, `w_f = α_f`.
     Angle,
 }
+// ANCHOR_END: normal_weighting
 
 impl NormalWeighting {
     /// All three weightings, in the order above.
