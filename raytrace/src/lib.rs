@@ -16,6 +16,7 @@
 //! | [`triangle`] | the triangle: the chapter's two steps (exercise 9), Möller-Trumbore, watertight | | |
 //! | [`mesh`] | a triangle mesh from `shading` with a simple BVH inside | | |
 //! | [`offset`] | self-intersection: `SHADOW_EPSILON` and the origin offset scaled to the point's magnitude | | |
+//! | [`accel`] | 5.3.5: acceleration structures behind one trait, checked against brute force | | |
 //! | [`camera`] | the viewing transform: eye, look-at, up, vertical field of view; the primary ray through a pixel | | |
 //! | [`tracer`] | Whitted's `RayTrace(R, ratio, depth)`: three exits, shadow rays, reflection, refraction, total internal reflection, area lights | (5.13)-(5.16) | |
 //! | [`ray_tree`] | the ray tree of one pixel as data, written as JSON | | Fig. 5.20 |
@@ -32,6 +33,8 @@ pub mod offset;
 pub mod plane;
 pub mod sphere;
 pub mod triangle;
+
+pub mod accel;
 
 pub mod camera;
 pub mod ray_tree;
