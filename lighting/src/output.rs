@@ -75,20 +75,33 @@ pub fn write_png(image: &LinearImage, path: &Path) -> Result<(), OutputError> {
 /// Writes `image` as a 16-bit PNG of linear values (no gamma), clamped to `[0, 1]`.
 ///
 /// This is the format of the POV-Ray reference images: compare linear values
-/// with linear values.
+/// with linear values. The file carries a `gAMA` chunk of 1.0, so a viewer
+/// that honours it shows the values as linear light rather than as sRGB.
 pub fn write_png_linear16(image: &LinearImage, path: &Path) -> Result<(), OutputError> {
-    let out = image::ImageBuffer::<image::Rgb<u16>, Vec<u16>>::from_fn(
-        image.width(),
-        image.height(),
-        |x, y| {
-            let p = image.get_pixel(x, y).0;
-            image::Rgb(p.map(|c| (saturate(c) * 65535.0).round() as u16))
-        },
-    );
-    out.save(path).map_err(|source| OutputError {
+    let error = |source: image::ImageError| OutputError {
         path: path.to_owned(),
         source,
-    })
+    };
+    let file = std::fs::File::create(path).map_err(|e| error(image::ImageError::IoError(e)))?;
+    let mut encoder =
+        png::Encoder::new(std::io::BufWriter::new(file), image.width(), image.height());
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Sixteen);
+    encoder.set_source_gamma(png::ScaledFloat::new(1.0));
+    // PNG stores 16-bit samples big-endian.
+    let data: Vec<u8> = image
+        .as_raw()
+        .iter()
+        .flat_map(|&c| ((saturate(c) * 65535.0).round() as u16).to_be_bytes())
+        .collect();
+    let encode = |e: png::EncodingError| {
+        error(image::ImageError::IoError(std::io::Error::other(
+            e.to_string(),
+        )))
+    };
+    let mut writer = encoder.write_header().map_err(encode)?;
+    writer.write_image_data(&data).map_err(encode)?;
+    writer.finish().map_err(encode)
 }
 
 /// Places images side by side in a grid of `columns`, `gap` pixels apart on a `background`.

@@ -313,3 +313,24 @@ fn refract_with_equal_indices_stays_exact_at_grazing_incidence_where_the_plain_f
     assert!(error < 1e-7, "rearranged form: {error}");
     assert!(error_plain > 1e-6, "plain form: {error_plain}");
 }
+
+#[test]
+fn a_16_bit_linear_png_round_trips_its_values_and_says_gamma_one() {
+    use lighting::output::{LinearImage, write_png_linear16};
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("linear16.png");
+    let img = LinearImage::from_fn(3, 2, |x, y| image::Rgb([x as f32 / 2.0, y as f32, 0.25]));
+    write_png_linear16(&img, &path).unwrap();
+    let back = image::open(&path).unwrap().to_rgb16();
+    assert_eq!(back.get_pixel(2, 1).0, [65535, 65535, 16384]);
+    assert_eq!(back.get_pixel(1, 0).0, [32768, 0, 16384]);
+    let bytes = std::fs::read(&path).unwrap();
+    let at = bytes
+        .windows(4)
+        .position(|w| w == b"gAMA")
+        .expect("a gAMA chunk");
+    // gAMA stores 1/gamma × 100000 as a big-endian u32: 100000 for gamma 1.
+    assert_eq!(
+        u32::from_be_bytes(bytes[at + 4..at + 8].try_into().unwrap()),
+        100_000
+    );
+}
