@@ -21,8 +21,9 @@
 //!   teapot its md5 differs from raster.md's, because the generator's vertex
 //!   order is not specified; the vertices, normals and triangles are the same.
 //! - `--breakdown`: also time cheaper frames (clear and vertex stage only;
-//!   every fragment failing the depth test; a constant colour instead of the
-//!   shader), to see where the time goes.
+//!   every fragment passing the depth test but the fragment function writing
+//!   nothing; a constant colour instead of the shader), to see where the time
+//!   goes: set-up and scan conversion, the colour and depth writes, shading.
 //!
 //! It prints the camera (compare with raster.md's table) and then one line
 //! per thread count, for one thread and for all cores:
@@ -299,7 +300,9 @@ fn breakdown(
             scene.vertex_stage(vertices);
         })?;
         report("clear + vertex stage", t);
-        // Set-up, binning and span walking with every depth test failing: no fragment is shaded.
+        // Set-up, binning, span walking and interpolation: the fragment function runs for
+        // every fragment but writes nothing (so the depth buffer stays clear and every
+        // depth test passes): an upper bound on scan conversion.
         let t = time_frames(|| {
             scene.frame_with(&mut image, vertices, |f| {
                 std::hint::black_box(f.x == u32::MAX).then_some([0; 4])
