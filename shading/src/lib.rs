@@ -4,8 +4,8 @@
 //! surface is made to look curved. Read the modules in this order: the
 //! meshes and their vertex normals; the camera and the z-buffered scan-line
 //! rasterizer (the chapter's steps (2) and (3)); then the three shading
-//! methods. It covers indexed triangle meshes (OBJ files, Newell's Bezier teapot, tessellated
-//! spheres), vertex normals by averaging the face normals around a vertex
+//! methods. It covers indexed triangle meshes (OBJ files, Newell's Bezier
+//! teapot, tessellated spheres), vertex normals by averaging the face normals around a vertex
 //! (Fig. 5.13a), a camera with perspective projection, back-face culling and
 //! near-plane clipping, a z-buffered scan-line rasterizer that walks the edges
 //! as Fig. 5.13b does and calls a per-fragment function, and the three ways of
@@ -23,11 +23,11 @@
 //! | [`varying`] | the values a triangle interpolates (`Varying`) | | |
 //! | [`clip`] | clipping against the near plane, in clip space | | |
 //! | [`raster`] | step (3): the z-buffered scan-line rasterizer, its fill rule, perspective-correct or screen-linear interpolation, a per-fragment function | | Fig. 5.13b |
+//! | [`polygon`] | the chapter's scan-line interpolation over a polygon with more than three vertices; barycentric coordinates | | Fig. 5.13b, exercise 4 |
 //! | [`shade`] | what the three methods share: the lit [`Scene`], [`ShadingMode`], `render` | | table 5.1 |
 //! | [`flat`] | flat shading: one intensity per triangle | | Fig. 5.12 |
 //! | [`gouraud`] | Gouraud shading: intensities at the vertices, interpolated along edges and scan lines | | Fig. 5.14 |
 //! | [`phong_shading`] | Phong shading: normals interpolated and renormalised, lighting per pixel | | Fig. 5.16 |
-//! | [`polygon`] | the chapter's scan-line interpolation over a polygon; barycentric coordinates | Fig. 5.13b | exercise 4 |
 //! | [`bench_scene`] | the rasterizer benchmark's exact scene (`shared/bench/raster.md`): camera in `f64`, Blinn-Phong per fragment, one frame | | `frame_rate`, `benches/raster.rs` |
 
 pub mod mesh;
