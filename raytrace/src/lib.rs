@@ -23,6 +23,8 @@
 //! | [`sampling`] | anti-aliasing: one ray, regular (ss3), adaptive and jittered supersampling; the SplitMix64 generator | | |
 //! | [`render`] | the whole image on all cores, with a progress bar | | |
 //! | [`scene`] | the JSON scene files of `shared/scenes` and the checker texture | | `render` command |
+//! | [`povray`] | the external judge: a scene file exported to POV-Ray's language, and POV-Ray run on it | | exercise 11 |
+//! | [`assets`] | where the crate's scene files are: `assets_dir()` | | every figure |
 
 pub mod hit;
 pub mod ray;
@@ -37,11 +39,14 @@ pub mod triangle;
 pub mod accel;
 
 pub mod camera;
+pub mod povray;
 pub mod ray_tree;
 pub mod render;
 pub mod sampling;
 pub mod scene;
 pub mod tracer;
+
+pub mod assets;
 
 pub use hit::{Hit, Intersect};
 pub use ray::Ray;
