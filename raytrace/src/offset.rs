@@ -8,8 +8,9 @@
 //! *shadow acne* (`tests/acne.rs` measures it). Two remedies:
 //!
 //! - **A fixed epsilon along t**: ignore hits closer than
-//!   [`SHADOW_EPSILON`] (the scene files' `shadow_epsilon` and
-//!   `ray_epsilon`). Simple, and enough for a scene of size about 1 near
+//!   [`SHADOW_EPSILON`] (the scene files carry their own such constants,
+//!   `ray_epsilon` = 10⁻⁴ and `shadow_epsilon` = 10⁻³ in `spheres.json`,
+//!   which the tracer uses so as to match POV-Ray). Simple, and enough for a scene of size about 1 near
 //!   the origin. But the rounding error of a coordinate grows with its
 //!   magnitude (one ulp of 10⁴ in `f32` is 2⁻¹⁰ ≈ 10⁻³), so for geometry far
 //!   from the origin a fixed epsilon is too small, and the acne returns; and

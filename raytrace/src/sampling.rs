@@ -147,6 +147,7 @@ impl Sampler {
     }
 }
 
+// ANCHOR: adaptive_cell
 /// The adaptive colour of the square cell of side `size` centred at `centre`.
 ///
 /// At the last level the cell is its centre ray. Otherwise three rays on the
@@ -188,6 +189,7 @@ fn adaptive_cell(
     }
     sum / 9.0
 }
+// ANCHOR_END: adaptive_cell
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a 64-bit counter through a mixing function.
 ///

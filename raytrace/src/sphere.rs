@@ -138,6 +138,7 @@ impl Sphere {
     /// assert_eq!(s.roots_geometric(&Ray::new(Vec3::new(2.0, 0.0, 0.0), -Vec3::Z)), None);
     /// ```
     #[doc(alias = "geometric method")]
+    // ANCHOR: roots_geometric
     pub fn roots_geometric(&self, ray: &Ray) -> Option<Roots> {
         debug_assert!(ray.direction.is_normalized(), "D must be unit length");
         let po = self.center - ray.origin;
@@ -149,6 +150,7 @@ impl Sphere {
         let half_chord = d_sqr.sqrt();
         Some(Roots::ordered(a - half_chord, a + half_chord))
     }
+    // ANCHOR_END: roots_geometric
 
     /// The roots computed to nearly full `f32` precision (Ray Tracing Gems ch. 7), the default.
     ///
@@ -170,6 +172,7 @@ impl Sphere {
     /// assert_eq!(s.roots(&Ray::new(Vec3::ZERO, -Vec3::Z)), Some(Roots { near: 4.0, far: 6.0 }));
     /// ```
     #[doc(alias = "Ray Tracing Gems")]
+    // ANCHOR: roots_precise
     pub fn roots(&self, ray: &Ray) -> Option<Roots> {
         debug_assert!(ray.direction.is_normalized(), "D must be unit length");
         let po = self.center - ray.origin;
@@ -191,6 +194,7 @@ impl Sphere {
         let c = po.dot(po) - self.radius * self.radius;
         Some(Roots::ordered(c / q, q))
     }
+    // ANCHOR_END: roots_precise
 
     /// The sphere's (u, v) at a point with outward unit normal `normal`: longitude and latitude, in `[0, 1]²`.
     ///

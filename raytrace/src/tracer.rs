@@ -148,6 +148,7 @@ pub struct AreaLight {
 }
 
 impl AreaLight {
+    // ANCHOR: point_lights
     /// The grid of point lights that stands for this light, row by row along `edge_u`.
     pub fn point_lights(&self) -> Vec<Light> {
         let (nu, nv) = (self.samples_u.max(1), self.samples_v.max(1));
@@ -162,6 +163,7 @@ impl AreaLight {
             })
             .collect()
     }
+    // ANCHOR_END: point_lights
 }
 
 /// Everything the rays can meet: the objects, the lights, the ambient light and the background.
@@ -253,6 +255,7 @@ impl Tracer {
         depth: u32,
         kind: RayKind,
     ) -> (Color, Option<RayNode>) {
+        // ANCHOR: three_exits
         let s = &self.settings;
         // Exits 1 and 2: a ray that is not traced contributes black.
         if weight < s.min_weight || depth > s.max_depth {
@@ -277,6 +280,7 @@ impl Tracer {
                 RECORD.then(|| node(None, background, Vec::new())),
             );
         };
+        // ANCHOR_END: three_exits
         let object = &self.world.objects[index];
         let material = &object.material;
         let base = SurfaceAttributes {
@@ -351,6 +355,7 @@ impl Tracer {
             }
             color
         };
+        // ANCHOR: reflect_refract
         // R = D − 2(D·N)N.
         let mirror = d - 2.0 * d.dot(n) * n;
         let (mut k_r, mut reflected) = (material.k_r, Color::ZERO);
@@ -376,6 +381,7 @@ impl Tracer {
             reflected = spawn(mirror, k_r, RayKind::Reflected);
         }
         let color = lighting::whitted::whitted(local, k_r, reflected, k_t, transmitted);
+        // ANCHOR_END: reflect_refract
         (
             color,
             RECORD.then(|| node(Some(ray_hit(&hit, index, d)), color, children)),

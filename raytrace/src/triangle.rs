@@ -92,6 +92,7 @@ impl Triangle {
     /// assert_eq!(tri.intersect_two_step(&ray, 0.0, 10.0).unwrap().t, 2.0);
     /// ```
     #[doc(alias = "point in triangle")]
+    // ANCHOR: two_step
     pub fn intersect_two_step(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<TriangleHit> {
         let [v0, v1, v2] = self.vertices;
         let n = (v1 - v0).cross(v2 - v0);
@@ -116,6 +117,7 @@ impl Triangle {
             barycentric: Vec3::new(e0, e1, e2) / nn,
         })
     }
+    // ANCHOR_END: two_step
 
     /// Möller-Trumbore: `(t, b1, b2)` from Cramer's rule on `O + t·D = v0 + b1·e1 + b2·e2`.
     ///
