@@ -1,7 +1,15 @@
 //! # Section 5.4: textures
 //!
-//! Not written yet (issue #6). This crate will hold what the section covers:
-//! colour textures mapped onto parametric surfaces, f(u,v) -> T(s,t); bump
-//! mapping by Blinn's method (Eqs. 5.17-5.18); texture aliasing and its
-//! remedies: prefiltering, supersampling and mipmaps (Figs. 5.29-5.34); and
-//! the OpenGL texturing steps of 5.4.4.
+//! A texture adds detail to a surface without adding geometry: a colour
+//! looked up at the surface's parameters (u, v) (a colour texture), or a
+//! perturbation of its normal (bump mapping, Eqs. 5.17-5.18). Looking a
+//! texture up once per pixel aliases where many texels fall in one pixel;
+//! prefiltering, supersampling and mipmaps are the remedies (5.4.3).
+//!
+//! | module | what it holds | equations | figures (examples) |
+//! |---|---|---|---|
+//! | [`texture`] | a 2D texture of texels, the (s, t) convention, wrap modes, point sampling | | |
+
+pub mod texture;
+
+pub use texture::{Texture, WrapMode};
