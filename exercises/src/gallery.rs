@@ -74,4 +74,13 @@ figures! {
     shading / fig5_16_phong = "../../shading/examples/fig5_16_phong.rs",
     shading / table5_1_shading_lighting = "../../shading/examples/table5_1_shading_lighting.rs",
     shading / chart_shading = "../../shading/examples/chart_shading.rs",
+    raytrace / fig5_17_glass_and_mirror = "../../raytrace/examples/fig5_17_glass_and_mirror.rs",
+    raytrace / fig5_18_ray_casting = "../../raytrace/examples/fig5_18_ray_casting.rs",
+    raytrace / fig5_21_shadows = "../../raytrace/examples/fig5_21_shadows.rs",
+    raytrace / fig5_22_supersampling = "../../raytrace/examples/fig5_22_supersampling.rs",
+    raytrace / fig5_24_teapot = "../../raytrace/examples/fig5_24_teapot.rs",
+    raytrace / fig5_25_framework = "../../raytrace/examples/fig5_25_framework.rs",
+    raytrace / chart_antialiasing = "../../raytrace/examples/chart_antialiasing.rs",
+    raytrace / chart_accel = "../../raytrace/examples/chart_accel.rs",
+    raytrace / accel_cost_heatmap = "../../raytrace/examples/accel_cost_heatmap.rs",
 }

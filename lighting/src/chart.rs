@@ -9,6 +9,10 @@
 //! coloured line per method, its points joined in the order of the
 //! parameter. Good methods sit in the bottom-left corner.
 //!
+//! Measurements of another shape (cost against problem size, one line per
+//! method, several quantities side by side) are drawn with
+//! [`plot_log_log_panels`]: a figure of log-log [`Panel`]s of [`Series`].
+//!
 //! The charts are SVG (no system fonts, no bitmap backend): open them in a
 //! browser.
 
@@ -374,6 +378,177 @@ pub fn plot_error_vs_seconds(
     Ok(())
 }
 
+/// What the numbers on a log axis of [`plot_log_log_panels`] count, for their tick labels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AxisUnit {
+    /// Plain counts: `1`, `10`, `1k`, `1M`.
+    Count,
+    /// Times in seconds, with SI prefixes: `1 ns`, `10 µs`, `2 s`.
+    Seconds,
+    /// Sizes in bytes: `1 kB`, `10 MB` (powers of 1000).
+    Bytes,
+}
+
+impl AxisUnit {
+    /// The tick label of `value` in this unit.
+    fn format(self, value: f64) -> String {
+        match self {
+            AxisUnit::Seconds => format_seconds(value),
+            AxisUnit::Count | AxisUnit::Bytes => {
+                let (scale, prefix) = match value.abs() {
+                    v if v >= 1e9 => (1e9, "G"),
+                    v if v >= 1e6 => (1e6, "M"),
+                    v if v >= 1e3 => (1e3, "k"),
+                    _ => (1.0, ""),
+                };
+                let v = value / scale;
+                let number = if v >= 1.0 {
+                    format!("{v:.0}")
+                } else {
+                    format!("{}", (v * 1e6).round() / 1e6)
+                };
+                if self == AxisUnit::Bytes {
+                    format!("{number} {prefix}B")
+                } else {
+                    format!("{number}{prefix}")
+                }
+            }
+        }
+    }
+}
+
+/// One line of a panel: a name (the legend's, and the colour's key) and its points `(x, y)`, joined in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// The name in the legend; series of the same name get the same colour in every panel.
+    pub name: String,
+    /// The points, in the order they are joined; points with `x ≤ 0` or `y ≤ 0` are left out.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One log-log chart of a [`plot_log_log_panels`] figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// The panel's title.
+    pub title: String,
+    /// The x axis' label.
+    pub x_label: String,
+    /// What the x values count.
+    pub x_unit: AxisUnit,
+    /// The y axis' label.
+    pub y_label: String,
+    /// What the y values count.
+    pub y_unit: AxisUnit,
+    /// The lines.
+    pub series: Vec<Series>,
+}
+
+/// Draws `panels` as one SVG figure of log-log charts, `columns` per row, under `title`.
+///
+/// Each panel has its own axes (ranges from its data with a margin), its
+/// series as coloured lines with a dot at each point, and a legend. A
+/// series name has the same colour in every panel (colours are given in
+/// order of first appearance over all panels). Points that a log axis
+/// cannot show (`≤ 0`, NaN, infinite) are left out. The parent folders of
+/// `path` are created.
+///
+/// ```
+/// use lighting::chart::{plot_log_log_panels, AxisUnit, Panel, Series};
+/// let path = std::env::temp_dir().join("lighting_doc_panels/panels.svg");
+/// let panel = Panel {
+///     title: "cost".into(),
+///     x_label: "triangles".into(),
+///     x_unit: AxisUnit::Count,
+///     y_label: "time".into(),
+///     y_unit: AxisUnit::Seconds,
+///     series: vec![Series { name: "grid".into(), points: vec![(1e3, 1e-6), (1e6, 3e-6)] }],
+/// };
+/// plot_log_log_panels(&path, "demo", &[panel.clone(), panel], 2).unwrap();
+/// assert!(std::fs::read_to_string(&path).unwrap().contains("grid"));
+/// ```
+pub fn plot_log_log_panels(
+    path: &Path,
+    title: &str,
+    panels: &[Panel],
+    columns: usize,
+) -> Result<(), Box<dyn std::error::Error>> {
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let columns = columns.max(1);
+    let rows = panels.len().div_ceil(columns).max(1);
+    let (panel_w, panel_h) = (620u32, 440u32);
+    let root = SVGBackend::new(path, (panel_w * columns as u32, panel_h * rows as u32 + 40))
+        .into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 24))?;
+    let mut names: Vec<&str> = Vec::new();
+    for panel in panels {
+        for s in &panel.series {
+            if !names.contains(&s.name.as_str()) {
+                names.push(&s.name);
+            }
+        }
+    }
+    let areas = root.split_evenly((rows, columns));
+    for (panel, area) in panels.iter().zip(areas) {
+        let drawable = |&(x, y): &(f64, f64)| x > 0.0 && y > 0.0 && x.is_finite() && y.is_finite();
+        let points = panel
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().filter(|p| drawable(p)));
+        let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for &(x, y) in points {
+            (x_lo, x_hi, y_lo, y_hi) = (x_lo.min(x), x_hi.max(x), y_lo.min(y), y_hi.max(y));
+        }
+        if x_lo > x_hi {
+            (x_lo, x_hi, y_lo, y_hi) = (1.0, 10.0, 1.0, 10.0);
+        }
+        let mut chart = ChartBuilder::on(&area)
+            .caption(&panel.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(
+                log_range(x_lo, x_hi).log_scale(),
+                log_range(y_lo, y_hi).log_scale(),
+            )?;
+        let (x_unit, y_unit) = (panel.x_unit, panel.y_unit);
+        chart
+            .configure_mesh()
+            .x_desc(panel.x_label.as_str())
+            .y_desc(panel.y_label.as_str())
+            .x_label_formatter(&|x| label_if_round(*x, |v| x_unit.format(v)))
+            .y_label_formatter(&|y| label_if_round(*y, |v| y_unit.format(v)))
+            .draw()?;
+        for s in &panel.series {
+            let index = names.iter().position(|n| *n == s.name).unwrap_or(0);
+            let color = SERIES_COLORS[index % SERIES_COLORS.len()].to_rgba();
+            let points: Vec<(f64, f64)> = s.points.iter().copied().filter(drawable).collect();
+            chart
+                .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?
+                .label(s.name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            chart.draw_series(
+                points
+                    .into_iter()
+                    .map(|p| Circle::new(p, 3, color.filled())),
+            )?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 12))
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -460,5 +635,35 @@ mod tests {
         let mut series = vec![&a, &b];
         param_order(&mut series);
         assert_eq!(series[0].param, "9");
+    }
+
+    #[test]
+    fn axis_units_label_counts_times_and_bytes() {
+        assert_eq!(AxisUnit::Count.format(1000.0), "1k");
+        assert_eq!(AxisUnit::Count.format(2e6), "2M");
+        assert_eq!(AxisUnit::Count.format(5.0), "5");
+        assert_eq!(AxisUnit::Bytes.format(1e6), "1 MB");
+        assert_eq!(AxisUnit::Seconds.format(2e-6), "2 µs");
+    }
+
+    #[test]
+    fn a_panel_figure_names_every_series_and_skips_points_a_log_axis_cannot_show() {
+        let path = scratch("panels/panels.svg");
+        let panel = |name: &str| Panel {
+            title: format!("panel {name}"),
+            x_label: "n".into(),
+            x_unit: AxisUnit::Count,
+            y_label: "t".into(),
+            y_unit: AxisUnit::Seconds,
+            series: vec![Series {
+                name: name.into(),
+                points: vec![(1.0, 1e-3), (10.0, 0.0), (100.0, 2e-3)],
+            }],
+        };
+        plot_log_log_panels(&path, "figure", &[panel("a"), panel("b"), panel("c")], 2).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        for text in ["figure", "panel a", "panel c", "</svg>"] {
+            assert!(svg.contains(text), "{text} missing");
+        }
     }
 }

@@ -11,10 +11,27 @@
 //!
 //! The primitives are triangles: that is what the benchmark meshes (the
 //! teapot, the bunny) and the chapter's estimate are made of.
+//!
+//! | module | structure | `name()` |
+//! |---|---|---|
+//! | (this module) | [`BruteForce`]: every triangle, the oracle | `brute_force` |
+//! | [`bvh`] | bounding volume hierarchy of boxes, median split or surface area heuristic, 32-byte nodes | `bvh_median`, `bvh_sah` |
+//! | [`kdop`] | the chapter's "parallel 2n-hedra": Kay-Kajiya slabs (k-DOPs) with 3, 7 or 13 directions on the SAH tree | `kdop3`, `kdop7`, `kdop13` |
+//! | [`grid`] | uniform grid, about 4 cells per triangle, walked by 3D-DDA (Amanatides-Woo) with a per-ray mailbox | `grid` |
+//! | [`kdtree`] | the BSP tree as a kd-tree: axis-aligned cuts by the surface area heuristic, front-to-back with a stack | `kdtree` |
+//! | [`octree`] | octree: cubes cut at their centres down to 8 triangles, children visited in ray order | `octree` |
+//! | [`primary_rays`] | the benchmark of `shared/bench/primary-rays.md`: its teapot, camera, rays and checksums | |
 
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::Vec3;
+
+pub mod bvh;
+pub mod grid;
+pub mod kdop;
+pub mod kdtree;
+pub mod octree;
+pub mod primary_rays;
 
 /// What a structure counts while it traces one ray: the two costs of section 5.3.5.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

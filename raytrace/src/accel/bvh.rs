@@ -1,0 +1,758 @@
+//! Bounding volume hierarchies of axis-aligned boxes: the median split and the surface area heuristic.
+//!
+//! A *bounding volume hierarchy* (BVH) is a binary tree of boxes over the
+//! triangles: the root's box holds them all, each interior node's two
+//! children hold a partition of its triangles, and a leaf holds a short run
+//! of triangles. A ray that misses a node's box skips its whole subtree.
+//! How the triangles are split decides how good the tree is:
+//!
+//! - [`Split::Median`]: split at the median centroid along the axis where the
+//!   centroids spread widest. Balanced, fast to build, blind to the
+//!   geometry: one huge triangle and many small ones are halved alike.
+//! - [`Split::SurfaceAreaHeuristic`] (Goldsmith and Salmon 1987, MacDonald
+//!   and Booth 1990): a ray that meets a box meets a child box `B` inside it
+//!   with probability `A(B)/A(parent)` (for uniformly distributed rays; `A`
+//!   is the surface area), so the expected cost of a split into `L` and `R`
+//!   is
+//!
+//!   `C = C_trav + (A(L)·N_L + A(R)·N_R)/A(parent)·C_isect`,
+//!
+//!   against `N·C_isect` for a leaf. The build sorts the centroids into
+//!   [`SAH_BINS`] bins per axis (binned SAH, Wald 2007), evaluates `C` at
+//!   every bin boundary, takes the cheapest, and makes a leaf when no split
+//!   beats it.
+//!
+//! Both trees are *flattened* into one array of 32-byte nodes (a box and two
+//! integers) in which the two children of a node are adjacent and start at
+//! an even index, so a node's two children share one 64-byte cache line and
+//! one fetch. Triangles are copied into leaf order, so a leaf's triangles
+//! are contiguous too.
+//!
+//! Traversal ([`Bvh::closest_hit`]) is ordered: at an interior node both
+//! children's boxes are slab-tested, the nearer child is visited next and the
+//! farther one is pushed on a stack, and a box whose entry `t` lies beyond
+//! the nearest hit so far is skipped. The ray's inverse direction and the
+//! ray-dependent part of the watertight triangle test (the axis permutation
+//! and the shear) are computed once per ray. The triangle test is
+//! bit-for-bit [`Triangle::intersect_watertight`] (a unit test checks it),
+//! so the hierarchy finds exactly the triangles brute force finds.
+
+use super::{Accelerator, PrimitiveHit, Stats};
+use crate::aabb::{Aabb, Bounded, gamma};
+use crate::ray::Ray;
+use crate::triangle::Triangle;
+use glam::{DVec2, Vec3};
+
+/// How a node's triangles are split between its two children.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Split {
+    /// At the median centroid along the axis of widest centroid spread; leaves of at most [`MEDIAN_LEAF_TRIANGLES`].
+    Median,
+    /// At the cheapest of [`SAH_BINS`] bin boundaries per axis by the surface area heuristic.
+    #[doc(alias = "SAH")]
+    SurfaceAreaHeuristic,
+}
+
+/// The largest leaf of a median-split tree, `4`.
+pub const MEDIAN_LEAF_TRIANGLES: usize = 4;
+
+/// The largest leaf the surface area heuristic may choose, `8`: above it a node is always split.
+pub const SAH_MAX_LEAF_TRIANGLES: usize = 8;
+
+/// The number of bins per axis of the binned SAH build, `16`.
+pub const SAH_BINS: usize = 16;
+
+/// `C_trav / C_isect`: what a box test costs in triangle tests, in the SAH cost model.
+///
+/// `1/2`: two children's slab tests cost about one watertight triangle test
+/// here (measured with `examples/primary_rays.rs`).
+pub const SAH_TRAVERSAL_COST: f32 = 0.5;
+
+/// Below this depth the SAH build may split unevenly; deeper nodes are split at the median.
+///
+/// A limit on the tree's depth (so the traversal stack has a fixed size)
+/// that pathological inputs (triangles of exponentially shrinking size)
+/// could otherwise exceed. Median splits halve the count, so the depth is at
+/// most `MAX_SAH_DEPTH + log2(n)`.
+pub const MAX_SAH_DEPTH: usize = 64;
+
+/// The traversal stack's size: deeper than any tree the build makes (`MAX_SAH_DEPTH + 32`).
+const STACK_SIZE: usize = MAX_SAH_DEPTH + 40;
+
+/// One node of a flattened hierarchy: its box and either two children or a run of triangles. 32 bytes.
+///
+/// `count == 0`: an interior node whose children are `first` and `first + 1`.
+/// `count > 0`: a leaf of the triangles `first .. first + count` (in leaf order).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(32))]
+pub(crate) struct Node {
+    /// The box's smallest x, y, z.
+    pub(crate) min: [f32; 3],
+    /// First child (interior) or first triangle (leaf).
+    pub(crate) first: u32,
+    /// The box's largest x, y, z.
+    pub(crate) max: [f32; 3],
+    /// Number of triangles; 0 for an interior node.
+    pub(crate) count: u32,
+}
+
+impl Node {
+    const UNUSED: Node = Node {
+        min: [0.0; 3],
+        first: 0,
+        max: [0.0; 3],
+        count: 0,
+    };
+
+    fn set_bounds(&mut self, b: Aabb) {
+        self.min = b.min.to_array();
+        self.max = b.max.to_array();
+    }
+
+    fn bounds(&self) -> Aabb {
+        Aabb {
+            min: Vec3::from_array(self.min),
+            max: Vec3::from_array(self.max),
+        }
+    }
+}
+
+/// A hierarchy's topology: the flattened nodes and the triangle indices in leaf order.
+///
+/// Node 0 is the root; node 1 is unused, so that every pair of siblings
+/// starts at an even index (one cache line). Children follow their parent.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Hierarchy {
+    pub(crate) nodes: Vec<Node>,
+    pub(crate) order: Vec<u32>,
+}
+
+/// Builds the hierarchy over the triangles' boxes (empty for no triangles).
+pub(crate) fn build_hierarchy(bounds: &[Aabb], split: Split) -> Hierarchy {
+    if bounds.is_empty() {
+        return Hierarchy::default();
+    }
+    let centroids: Vec<Vec3> = bounds.iter().map(Aabb::centre).collect();
+    let mut order: Vec<u32> = (0..bounds.len() as u32).collect();
+    let mut nodes = Vec::with_capacity(2 * bounds.len() + 2);
+    nodes.push(Node::UNUSED);
+    nodes.push(Node::UNUSED);
+    let mut builder = Builder {
+        bounds,
+        centroids: &centroids,
+        nodes: &mut nodes,
+        split,
+    };
+    builder.build(0, &mut order, 0, 0);
+    nodes.shrink_to_fit();
+    Hierarchy { nodes, order }
+}
+
+struct Builder<'a> {
+    bounds: &'a [Aabb],
+    centroids: &'a [Vec3],
+    nodes: &'a mut Vec<Node>,
+    split: Split,
+}
+
+/// One SAH bin: the triangles whose centroids fall in it.
+#[derive(Clone, Copy)]
+struct Bin {
+    bounds: Aabb,
+    count: u32,
+}
+
+impl Builder<'_> {
+    /// Fills node `index` with the triangles `order` (which start at `first` in leaf order).
+    fn build(&mut self, index: usize, order: &mut [u32], first: u32, depth: usize) {
+        let node_bounds = order
+            .iter()
+            .fold(Aabb::EMPTY, |b, &t| b.union(self.bounds[t as usize]));
+        self.nodes[index].set_bounds(node_bounds);
+        let n = order.len();
+        let make_leaf = |nodes: &mut Vec<Node>| {
+            nodes[index].first = first;
+            nodes[index].count = n as u32;
+        };
+        let centroid_bounds = order
+            .iter()
+            .fold(Aabb::EMPTY, |b, &t| b.grow(self.centroids[t as usize]));
+        let mid = match self.split {
+            Split::Median if n <= MEDIAN_LEAF_TRIANGLES => return make_leaf(self.nodes),
+            Split::SurfaceAreaHeuristic if n == 1 => return make_leaf(self.nodes),
+            Split::Median => self.median_split(order, centroid_bounds),
+            Split::SurfaceAreaHeuristic if depth >= MAX_SAH_DEPTH => {
+                self.median_split(order, centroid_bounds)
+            }
+            Split::SurfaceAreaHeuristic => {
+                match self.sah_split(order, node_bounds, centroid_bounds) {
+                    Some(mid) => mid,
+                    None if n <= SAH_MAX_LEAF_TRIANGLES => return make_leaf(self.nodes),
+                    None => self.median_split(order, centroid_bounds),
+                }
+            }
+        };
+        let left = self.nodes.len();
+        self.nodes[index].first = left as u32;
+        self.nodes[index].count = 0;
+        self.nodes.push(Node::UNUSED);
+        self.nodes.push(Node::UNUSED);
+        let (low, high) = order.split_at_mut(mid);
+        self.build(left, low, first, depth + 1);
+        self.build(left + 1, high, first + mid as u32, depth + 1);
+    }
+
+    /// Puts the lower half of the centroids (along the widest axis) first; returns `n/2`.
+    fn median_split(&self, order: &mut [u32], centroid_bounds: Aabb) -> usize {
+        let axis = widest_axis(centroid_bounds.extent());
+        let mid = order.len() / 2;
+        let c = self.centroids;
+        order.select_nth_unstable_by(mid, |&a, &b| {
+            c[a as usize][axis].total_cmp(&c[b as usize][axis])
+        });
+        mid
+    }
+
+    /// The cheapest SAH split, partitioning `order` there; `None` if a leaf is cheaper (or no split separates anything).
+    fn sah_split(
+        &self,
+        order: &mut [u32],
+        node_bounds: Aabb,
+        centroid_bounds: Aabb,
+    ) -> Option<usize> {
+        let n = order.len();
+        let extent = centroid_bounds.extent();
+        // (cost, axis, last bin of the left side)
+        let mut best: Option<(f32, usize, usize)> = None;
+        for axis in 0..3 {
+            if extent[axis] <= 0.0 {
+                continue;
+            }
+            let lo = centroid_bounds.min[axis];
+            let scale = SAH_BINS as f32 / extent[axis];
+            let mut bins = [Bin {
+                bounds: Aabb::EMPTY,
+                count: 0,
+            }; SAH_BINS];
+            for &t in order.iter() {
+                let b = bin_index(self.centroids[t as usize][axis], lo, scale);
+                bins[b].bounds = bins[b].bounds.union(self.bounds[t as usize]);
+                bins[b].count += 1;
+            }
+            // Sweep from the right: area and count of bins k.. .
+            let mut right_area = [0.0f32; SAH_BINS];
+            let mut right_count = [0u32; SAH_BINS];
+            let mut acc = Aabb::EMPTY;
+            let mut count = 0;
+            for k in (1..SAH_BINS).rev() {
+                acc = acc.union(bins[k].bounds);
+                count += bins[k].count;
+                right_area[k] = acc.surface_area();
+                right_count[k] = count;
+            }
+            let mut acc = Aabb::EMPTY;
+            let mut count = 0;
+            for k in 0..SAH_BINS - 1 {
+                acc = acc.union(bins[k].bounds);
+                count += bins[k].count;
+                if count == 0 || right_count[k + 1] == 0 {
+                    continue;
+                }
+                let cost = acc.surface_area() * count as f32
+                    + right_area[k + 1] * right_count[k + 1] as f32;
+                if best.is_none_or(|(c, _, _)| cost < c) {
+                    best = Some((cost, axis, k));
+                }
+            }
+        }
+        let (cost, axis, last) = best?;
+        let area = node_bounds.surface_area();
+        let split_cost = SAH_TRAVERSAL_COST + cost / area;
+        if n <= SAH_MAX_LEAF_TRIANGLES && split_cost >= n as f32 {
+            return None;
+        }
+        let lo = centroid_bounds.min[axis];
+        let scale = SAH_BINS as f32 / extent[axis];
+        let c = self.centroids;
+        let mid = partition(order, |t| bin_index(c[t as usize][axis], lo, scale) <= last);
+        (mid > 0 && mid < n).then_some(mid)
+    }
+}
+
+/// The bin of a centroid coordinate `x`: `⌊(x − lo)·scale⌋`, clamped to the last bin.
+fn bin_index(x: f32, lo: f32, scale: f32) -> usize {
+    (((x - lo) * scale) as usize).min(SAH_BINS - 1)
+}
+
+/// Moves the elements for which `left` holds to the front; returns how many there are.
+fn partition(order: &mut [u32], left: impl Fn(u32) -> bool) -> usize {
+    let mut mid = 0;
+    for k in 0..order.len() {
+        if left(order[k]) {
+            order.swap(mid, k);
+            mid += 1;
+        }
+    }
+    mid
+}
+
+/// The axis (0, 1, 2) of the largest component.
+fn widest_axis(e: Vec3) -> usize {
+    if e.x >= e.y && e.x >= e.z {
+        0
+    } else if e.y >= e.z {
+        1
+    } else {
+        2
+    }
+}
+
+/// A bounding volume hierarchy of axis-aligned boxes over triangles, flattened into 32-byte nodes.
+///
+/// ```
+/// use raytrace::accel::{Accelerator, Stats, bvh::{Bvh, Split}};
+/// use raytrace::{triangle::Triangle, Ray};
+/// use glam::Vec3;
+/// let triangles: Vec<Triangle> = (0..100)
+///     .map(|k| {
+///         let z = -(k as f32);
+///         Triangle::new(Vec3::new(-1.0, -1.0, z), Vec3::new(1.0, -1.0, z), Vec3::new(0.0, 1.0, z))
+///     })
+///     .collect();
+/// let bvh = Bvh::new(&triangles, Split::SurfaceAreaHeuristic);
+/// let mut stats = Stats::default();
+/// let hit = bvh.closest_hit(&Ray::new(Vec3::new(0.0, 0.0, 5.5), -Vec3::Z), 0.0, f32::INFINITY, &mut stats).unwrap();
+/// assert_eq!((hit.t, hit.triangle), (5.5, 0));
+/// assert!(stats.primitive_tests < 20); // not 100
+/// ```
+#[doc(alias = "BVH")]
+#[doc(alias = "bounding volume hierarchy")]
+#[derive(Clone, Debug)]
+pub struct Bvh {
+    nodes: Vec<Node>,
+    /// The triangles, in leaf order.
+    triangles: Vec<Triangle>,
+    /// `indices[k]`: the index (in the slice the tree was built from) of the `k`-th triangle in leaf order.
+    indices: Vec<u32>,
+    split: Split,
+}
+
+impl Bvh {
+    /// Builds the hierarchy over `triangles` with the given split rule.
+    pub fn new(triangles: &[Triangle], split: Split) -> Bvh {
+        let bounds: Vec<Aabb> = triangles.iter().map(Bounded::bounds).collect();
+        let Hierarchy { nodes, order } = build_hierarchy(&bounds, split);
+        Bvh {
+            nodes,
+            triangles: order.iter().map(|&t| triangles[t as usize]).collect(),
+            indices: order,
+            split,
+        }
+    }
+
+    /// The median-split tree ([`Split::Median`]).
+    pub fn median(triangles: &[Triangle]) -> Bvh {
+        Bvh::new(triangles, Split::Median)
+    }
+
+    /// The surface area heuristic's tree ([`Split::SurfaceAreaHeuristic`]).
+    #[doc(alias = "SAH")]
+    pub fn sah(triangles: &[Triangle]) -> Bvh {
+        Bvh::new(triangles, Split::SurfaceAreaHeuristic)
+    }
+
+    /// The number of nodes (interior and leaves; the unused slot after the root not counted).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len().saturating_sub(1)
+    }
+
+    /// The number of leaves.
+    pub fn leaf_count(&self) -> usize {
+        self.nodes.iter().filter(|n| n.count > 0).count()
+    }
+
+    /// The box of all the triangles ([`Aabb::EMPTY`] for none).
+    pub fn bounds(&self) -> Aabb {
+        self.nodes.first().map_or(Aabb::EMPTY, Node::bounds)
+    }
+
+    /// The traversal shared by [`Accelerator::closest_hit`] and [`Accelerator::any_hit`] (`ANY`: stop at the first hit).
+    fn traverse<const ANY: bool>(
+        &self,
+        ray: &Ray,
+        t_min: f32,
+        mut t_max: f32,
+        stats: &mut Stats,
+    ) -> Option<PrimitiveHit> {
+        if self.nodes.is_empty() {
+            return None;
+        }
+        let slabs = SlabRay::new(ray);
+        let watertight = WatertightRay::new(ray);
+        let mut node_tests = 1;
+        let mut primitive_tests = 0;
+        let mut nearest: Option<(usize, f32, Vec3)> = None;
+        // Farther children still to visit, with the t at which the ray enters their box.
+        let mut stack = [(0u32, 0.0f32); STACK_SIZE];
+        let mut top = 0;
+        let mut current = 0usize;
+        if slabs.enter(&self.nodes[0], t_min, t_max).is_none() {
+            stats.node_tests += node_tests;
+            return None;
+        }
+        loop {
+            let node = &self.nodes[current];
+            if node.count == 0 {
+                let left = node.first as usize;
+                let pair = &self.nodes[left..left + 2];
+                let enter_a = slabs.enter(&pair[0], t_min, t_max);
+                let enter_b = slabs.enter(&pair[1], t_min, t_max);
+                node_tests += 2;
+                match (enter_a, enter_b) {
+                    (Some(ta), Some(tb)) => {
+                        let (near, far) = if ta <= tb {
+                            (left, left + 1)
+                        } else {
+                            (left + 1, left)
+                        };
+                        stack[top] = (far as u32, ta.max(tb));
+                        top += 1;
+                        current = near;
+                        continue;
+                    }
+                    (Some(_), None) => {
+                        current = left;
+                        continue;
+                    }
+                    (None, Some(_)) => {
+                        current = left + 1;
+                        continue;
+                    }
+                    (None, None) => {}
+                }
+            } else {
+                let run = node.first as usize..(node.first + node.count) as usize;
+                primitive_tests += u64::from(node.count);
+                for (k, triangle) in self.triangles[run.clone()].iter().enumerate() {
+                    if let Some((t, barycentric)) = watertight.intersect(triangle, t_min, t_max) {
+                        t_max = t;
+                        nearest = Some((run.start + k, t, barycentric));
+                        if ANY {
+                            // An occluder: count only the tests made so far.
+                            primitive_tests -= (run.len() - k - 1) as u64;
+                            break;
+                        }
+                    }
+                }
+                if ANY && nearest.is_some() {
+                    break;
+                }
+            }
+            // Pop the next subtree whose box is still nearer than the nearest hit.
+            let mut next = None;
+            while top > 0 {
+                top -= 1;
+                let (candidate, t_enter) = stack[top];
+                // Pushed before t_max shrank: skip the boxes now behind the nearest hit.
+                if t_enter <= t_max {
+                    next = Some(candidate as usize);
+                    break;
+                }
+            }
+            match next {
+                Some(n) => current = n,
+                None => break,
+            }
+        }
+        stats.node_tests += node_tests;
+        stats.primitive_tests += primitive_tests;
+        nearest.map(|(k, t, barycentric)| PrimitiveHit {
+            t,
+            triangle: self.indices[k],
+            barycentric,
+        })
+    }
+}
+
+impl Accelerator for Bvh {
+    fn name(&self) -> String {
+        match self.split {
+            Split::Median => "bvh_median".into(),
+            Split::SurfaceAreaHeuristic => "bvh_sah".into(),
+        }
+    }
+
+    fn closest_hit(
+        &self,
+        ray: &Ray,
+        t_min: f32,
+        t_max: f32,
+        stats: &mut Stats,
+    ) -> Option<PrimitiveHit> {
+        self.traverse::<false>(ray, t_min, t_max, stats)
+    }
+
+    fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32, stats: &mut Stats) -> bool {
+        self.traverse::<true>(ray, t_min, t_max, stats).is_some()
+    }
+
+    fn memory_bytes(&self) -> usize {
+        self.nodes.len() * size_of::<Node>()
+            + self.triangles.len() * size_of::<Triangle>()
+            + self.indices.len() * size_of::<u32>()
+    }
+}
+
+/// `a < b ? a : b`: one `minss`; not NaN-safe (the slab test below avoids NaN).
+#[inline(always)]
+fn min_fast(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
+/// `a > b ? a : b`: one `maxss`.
+#[inline(always)]
+fn max_fast(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+/// The ray as the slab test needs it: origin, `1/D`, and which box face is near on each axis.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SlabRay {
+    origin: [f32; 3],
+    inv: [f32; 3],
+    /// True when every `1/D` component is finite: no `0·∞` can occur.
+    finite: bool,
+    /// Per axis: the near face is `max` (D < 0) instead of `min`.
+    negative: [bool; 3],
+}
+
+/// `1 + 2γ₃`: how much the slab test enlarges a box's exit `t`, so rounding never loses a ray through an edge (pbrt §6.8.2).
+fn exit_enlargement() -> f32 {
+    1.0 + 2.0 * gamma(3)
+}
+
+impl SlabRay {
+    pub(crate) fn new(ray: &Ray) -> SlabRay {
+        let inv = ray.direction.recip();
+        SlabRay {
+            origin: ray.origin.to_array(),
+            inv: inv.to_array(),
+            finite: inv.is_finite(),
+            negative: [0, 1, 2].map(|k| ray.direction[k] < 0.0),
+        }
+    }
+
+    /// The `t` at which the ray enters the node's box within `(t_min, t_max)`, or `None`.
+    ///
+    /// Exactly [`Aabb::slab_test`]'s answer. With every `1/D` finite no NaN can
+    /// arise, and the near and far faces are picked by the direction's sign:
+    /// straight-line arithmetic that compiles to `minss`/`maxss`. A ray
+    /// parallel to an axis (`1/D = ±∞`) takes [`Aabb::slab_test`]'s careful path.
+    #[inline(always)]
+    fn enter(&self, node: &Node, t_min: f32, t_max: f32) -> Option<f32> {
+        if !self.finite {
+            return node.bounds().slab_test(
+                Vec3::from_array(self.origin),
+                Vec3::from_array(self.inv),
+                t_min,
+                t_max,
+            );
+        }
+        let mut t_enter = t_min;
+        let mut t_exit = t_max;
+        let grow = exit_enlargement();
+        for axis in 0..3 {
+            let (near, far) = if self.negative[axis] {
+                (node.max[axis], node.min[axis])
+            } else {
+                (node.min[axis], node.max[axis])
+            };
+            let t0 = (near - self.origin[axis]) * self.inv[axis];
+            let t1 = (far - self.origin[axis]) * self.inv[axis];
+            t_enter = max_fast(t0, t_enter);
+            t_exit = min_fast(t1 * grow, t_exit);
+        }
+        (t_enter <= t_exit).then_some(t_enter)
+    }
+}
+
+/// The ray-dependent half of the watertight test (Woop, Benthin and Wald 2013), computed once per ray.
+///
+/// The axis `kz` along which `D` is largest, the two others `kx, ky` (swapped
+/// if `D_kz < 0`), and the shear `S = (D_kx/D_kz, D_ky/D_kz, 1/D_kz)`: the same
+/// numbers [`Triangle::intersect_watertight`] computes for every triangle.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct WatertightRay {
+    origin: Vec3,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    s_x: f32,
+    s_y: f32,
+    s_z: f32,
+}
+
+impl WatertightRay {
+    pub(crate) fn new(ray: &Ray) -> WatertightRay {
+        let d = ray.direction;
+        let abs = d.abs();
+        let kz = if abs.x > abs.y && abs.x > abs.z {
+            0
+        } else if abs.y > abs.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        WatertightRay {
+            origin: ray.origin,
+            kx,
+            ky,
+            kz,
+            s_x: d[kx] / d[kz],
+            s_y: d[ky] / d[kz],
+            s_z: 1.0 / d[kz],
+        }
+    }
+
+    /// [`Triangle::intersect_watertight`] with the per-ray part hoisted: `(t, (b0, b1, b2))`, bit for bit the same.
+    #[inline(always)]
+    pub(crate) fn intersect(
+        &self,
+        triangle: &Triangle,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<(f32, Vec3)> {
+        let [a, b, c] = triangle.vertices.map(|v| (v - self.origin).to_array());
+        let (kx, ky, kz) = (self.kx, self.ky, self.kz);
+        let shear = |v: [f32; 3]| [v[kx] - self.s_x * v[kz], v[ky] - self.s_y * v[kz]];
+        let (a2, b2, c2) = (shear(a), shear(b), shear(c));
+        let mut u = c2[0] * b2[1] - c2[1] * b2[0];
+        let mut v = a2[0] * c2[1] - a2[1] * c2[0];
+        let mut w = b2[0] * a2[1] - b2[1] * a2[0];
+        if u == 0.0 || v == 0.0 || w == 0.0 {
+            let d = |p: [f32; 2]| DVec2::new(f64::from(p[0]), f64::from(p[1]));
+            let (a2, b2, c2) = (d(a2), d(b2), d(c2));
+            let edge = |p: DVec2, q: DVec2| (p.x * q.y - p.y * q.x) as f32;
+            u = edge(c2, b2);
+            v = edge(a2, c2);
+            w = edge(b2, a2);
+        }
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return None;
+        }
+        let det = u + v + w;
+        if det == 0.0 {
+            return None;
+        }
+        let t_scaled = u * (self.s_z * a[kz]) + v * (self.s_z * b[kz]) + w * (self.s_z * c[kz]);
+        let t = t_scaled / det;
+        if !(t > t_min && t < t_max) {
+            return None;
+        }
+        Some((t, Vec3::new(u, v, w) / det))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::SplitMix64;
+
+    fn random_point(rng: &mut SplitMix64, scale: f32) -> Vec3 {
+        Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 2.0 * scale - scale
+    }
+
+    #[test]
+    fn the_hoisted_watertight_test_is_bit_for_bit_the_triangles_own() {
+        let mut rng = SplitMix64::new(7);
+        for _ in 0..20_000 {
+            let tri = Triangle::new(
+                random_point(&mut rng, 1.0),
+                random_point(&mut rng, 1.0),
+                random_point(&mut rng, 1.0),
+            );
+            let origin = random_point(&mut rng, 3.0);
+            let target = random_point(&mut rng, 0.5);
+            let ray = Ray::new(origin, (target - origin).normalize());
+            let expected = tri
+                .intersect_watertight(&ray, 0.0, f32::INFINITY)
+                .map(|h| (h.t.to_bits(), h.barycentric.to_array().map(f32::to_bits)));
+            let got = WatertightRay::new(&ray)
+                .intersect(&tri, 0.0, f32::INFINITY)
+                .map(|(t, b)| (t.to_bits(), b.to_array().map(f32::to_bits)));
+            assert_eq!(expected, got);
+        }
+    }
+
+    #[test]
+    fn the_fast_slab_test_agrees_with_the_careful_one() {
+        let mut rng = SplitMix64::new(11);
+        for _ in 0..20_000 {
+            let b = Aabb::EMPTY
+                .grow(random_point(&mut rng, 1.0))
+                .grow(random_point(&mut rng, 1.0));
+            let mut node = Node::UNUSED;
+            node.set_bounds(b);
+            let origin = random_point(&mut rng, 3.0);
+            let ray = Ray::new(origin, random_point(&mut rng, 1.0).normalize());
+            let slabs = SlabRay::new(&ray);
+            assert!(slabs.finite);
+            assert_eq!(
+                slabs.enter(&node, 0.0, 10.0),
+                b.slab_test(ray.origin, ray.direction.recip(), 0.0, 10.0)
+            );
+        }
+    }
+
+    #[test]
+    fn nodes_are_32_bytes_and_siblings_share_a_cache_line() {
+        assert_eq!(size_of::<Node>(), 32);
+        let mut rng = SplitMix64::new(3);
+        let triangles: Vec<Triangle> = (0..500)
+            .map(|_| {
+                let p = random_point(&mut rng, 10.0);
+                Triangle::new(p, p + Vec3::X, p + Vec3::Y)
+            })
+            .collect();
+        for split in [Split::Median, Split::SurfaceAreaHeuristic] {
+            let bvh = Bvh::new(&triangles, split);
+            for node in bvh.nodes.iter().filter(|n| n.count == 0) {
+                assert_eq!(node.first % 2, 0);
+            }
+            let mut leaves: Vec<u32> = bvh.indices.clone();
+            leaves.sort_unstable();
+            assert_eq!(leaves, (0..500).collect::<Vec<u32>>());
+        }
+    }
+
+    #[test]
+    fn every_node_box_contains_its_childrens_boxes() {
+        let mut rng = SplitMix64::new(5);
+        let triangles: Vec<Triangle> = (0..300)
+            .map(|_| {
+                Triangle::new(
+                    random_point(&mut rng, 5.0),
+                    random_point(&mut rng, 5.0),
+                    random_point(&mut rng, 5.0),
+                )
+            })
+            .collect();
+        let bvh = Bvh::sah(&triangles);
+        for node in bvh.nodes.iter().filter(|n| n.count == 0 && n.first > 0) {
+            let b = node.bounds();
+            for child in &bvh.nodes[node.first as usize..node.first as usize + 2] {
+                assert_eq!(b.union(child.bounds()), b);
+            }
+        }
+        for node in bvh.nodes.iter().filter(|n| n.count > 0) {
+            for tri in &bvh.triangles[node.first as usize..(node.first + node.count) as usize] {
+                assert_eq!(node.bounds().union(tri.bounds()), node.bounds());
+            }
+        }
+    }
+}
