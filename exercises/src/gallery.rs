@@ -81,6 +81,13 @@ figures! {
     raytrace / fig5_24_teapot = "../../raytrace/examples/fig5_24_teapot.rs",
     raytrace / fig5_25_framework = "../../raytrace/examples/fig5_25_framework.rs",
     raytrace / chart_antialiasing = "../../raytrace/examples/chart_antialiasing.rs",
+    texture / fig5_30_texture_aliasing = "../../texture/examples/fig5_30_texture_aliasing.rs",
+    texture / fig5_34_antialiasing = "../../texture/examples/fig5_34_antialiasing.rs",
+    texture / chart_texture_filtering = "../../texture/examples/chart_texture_filtering.rs",
+    texture / fig5_35_opengl_quad = "../../texture/examples/fig5_35_opengl_quad.rs",
     raytrace / chart_accel = "../../raytrace/examples/chart_accel.rs",
     raytrace / accel_cost_heatmap = "../../raytrace/examples/accel_cost_heatmap.rs",
+    texture / fig5_26_grass_and_sky = "../../texture/examples/fig5_26_grass_and_sky.rs",
+    texture / fig5_27_bump_spheres = "../../texture/examples/fig5_27_bump_spheres.rs",
+    texture / fig5_28_granite = "../../texture/examples/fig5_28_granite.rs",
 }

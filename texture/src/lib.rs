@@ -9,7 +9,30 @@
 //! | module | what it holds | equations | figures (examples) |
 //! |---|---|---|---|
 //! | [`texture`] | a 2D texture of texels, the (s, t) convention, wrap modes, point sampling | | |
+//! | [`procedural`] | "a colour at (s, t)" for images and formulas: checker, bricks, Perlin noise, fBm, turbulence; grass, sky, granite | | `fig5_26_grass_and_sky` |
+//! | [`mapping`] | a surface's (u, v) to (s, t): linear maps, the sphere, the teapot's patches; the tracer's colour hook and the rasterizer's specular map | | `fig5_28_granite` |
+//! | [`bump`] | Blinn's bump mapping, analytic and from a height image, and its measured first-order error | (5.17)-(5.18) | `fig5_27_bump_spheres`, `fig5_28_granite` |
+//! | [`footprint`] | a pixel's footprint in (s, t): the derivatives, the level of detail λ (OpenGL's and pbrt's rule) | | |
+//! | [`sampler`] | texture antialiasing behind one call: point, bilinear, Crow's four corners, mipmap, summed-area table, EWA; texel reads per lookup | | `fig5_30_texture_aliasing` |
+//! | [`mipmap`] | the pyramid of 2 × 2 box averages (odd sizes handled), mip-nearest and trilinear filtering | | `fig5_34_antialiasing` |
+//! | [`sat`] | Catmull's prefilter by a summed-area table: the exact box average over the footprint's bounding rectangle | | |
+//! | [`ewa`] | the elliptically weighted average, an anisotropic filter beyond the chapter | | |
+//! | [`checkerboard`] | the receding-checkerboard benchmark: scene, exact ground truth, every method, the metrics | | `chart_texture_filtering` |
+//! | [`gl`] | the chapter's OpenGL texturing steps (5.4.4) as a small facade on the sampler and the rasterizer | | `fig5_35_opengl_quad` |
 
 pub mod texture;
+
+pub mod mapping;
+pub mod procedural;
+
+pub mod bump;
+
+pub mod footprint;
+pub mod sampler;
+pub mod mipmap;
+pub mod sat;
+pub mod ewa;
+pub mod checkerboard;
+pub mod gl;
 
 pub use texture::{Texture, WrapMode};
