@@ -30,8 +30,8 @@
 //!   0.039, but is no help where a pixel covers many texels), Crow's four
 //!   corners 0.162 (far 0.30, but *worse* than point in the middle band:
 //!   four samples at the corners are still far too few).
-//! - **Mipmaps** cut the error by 2.5 for 4-8 reads and about 10-20 ms per
-//!   frame: mip-nearest 0.080, trilinear 0.077 (OpenGL's λ); pbrt's λ, one
+//! - **Mipmaps** cut the error by 2.5 for 4-8 reads and a few milliseconds per
+//!   frame (5-8 ms on the shared 2-core machine): mip-nearest 0.080, trilinear 0.077 (OpenGL's λ); pbrt's λ, one
 //!   level blurrier, 0.128. What is left is the isotropic blur: far band 0.149.
 //! - **The summed-area table** (36 table reads) 0.058, and **EWA** (about 35
 //!   texel reads, a Gaussian, not a box) 0.041, far band 0.076: the only
@@ -41,8 +41,9 @@
 //!   0.109, 3 × 3 0.071, 4 × 4 0.056, 8 × 8 0.030, 16 × 16 0.016, at k²
 //!   reads; 32 × 32 jittered (1024 reads, seconds per frame) 0.0031.
 //! - **3 × 3 with a trilinear lookup per sample** 0.036 (57 reads): the best
-//!   of Fig. 5.34's four panels (none 0.197, mipmap 0.077, 9x 0.071), as good
-//!   as 8 × 8 point supersampling at a seventh of the reads.
+//!   of Fig. 5.34's four panels (none 0.197, mipmap 0.077, 9x 0.071), close to
+//!   8 × 8 point supersampling (0.030 with 64 reads) with 57 reads and one
+//!   ninth of the samples.
 //! - With the **128² texture** (16 texels per check, the near rows magnified)
 //!   the point-sampled methods do not change (nearest-texel reconstruction is
 //!   still exact), but every bilinear-based one blurs the sharp edges of the

@@ -253,6 +253,7 @@ impl Checkerboard {
 
     /// The footprint at film point `(px, py)`: [`Checkerboard::st`] and the
     /// analytic derivatives of the module doc, divided by the period.
+    // ANCHOR: footprint
     pub fn footprint(&self, px: f64, py: f64) -> Footprint {
         let k = self.k();
         let (sx, d) = self.screen(px, py);
@@ -266,6 +267,7 @@ impl Checkerboard {
             dst_dy: Vec2::new((du_dpy / PERIOD) as f32, (dv_dpy / PERIOD) as f32),
         }
     }
+    // ANCHOR_END: footprint
 
     /// The exact average of the checkerboard along the scan line at film height
     /// `py`, over pixel column `i` (`px ∈ [i, i+1]`).

@@ -96,6 +96,7 @@ impl Footprint {
     /// ```
     #[doc(alias = "level of detail")]
     #[doc(alias = "LOD")]
+    // ANCHOR: lambda
     pub fn lambda(&self, rule: LevelRule, width: u32, height: u32) -> f32 {
         match rule {
             LevelRule::OpenGl => {
@@ -110,6 +111,7 @@ impl Footprint {
             }
         }
     }
+    // ANCHOR_END: lambda
 
     /// Half the sides of the axis-aligned rectangle around the footprint
     /// parallelogram `st ± ½·dst_dx ± ½·dst_dy`:

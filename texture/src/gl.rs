@@ -191,6 +191,7 @@ impl TextureObject {
     }
 
     /// The filtered texture value over `footprint`.
+    // ANCHOR: gl_sample
     fn sample(&self, mipmap: &MipMap, footprint: &Footprint) -> Lookup {
         let lambda = mipmap.lambda(footprint, LevelRule::OpenGl);
         let c = if self.mag_filter == MagFilter::Linear
@@ -237,6 +238,7 @@ impl TextureObject {
             MinFilter::LinearMipmapLinear => two_levels(&|l| mipmap.bilinear(l, st)),
         }
     }
+    // ANCHOR_END: gl_sample
 }
 
 /// A vertex between `begin` and `end`: position and the current texture coordinates and colour.

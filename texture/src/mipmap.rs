@@ -217,10 +217,12 @@ impl MipMap {
     }
 
     /// Bilinear in the level `round(λ)` (mip-nearest, `GL_LINEAR_MIPMAP_NEAREST`).
+    // ANCHOR: mip_nearest
     pub fn mip_nearest(&self, footprint: &Footprint, rule: LevelRule) -> Lookup {
         let level = self.clamp_lambda(self.lambda(footprint, rule)).round() as usize;
         self.bilinear(level, footprint.st)
     }
+    // ANCHOR_END: mip_nearest
 
     /// Trilinear filtering (Fig. 5.33): `T = (1 − f)·T_L + f·T_(L+1)`, `L = ⌊λ⌋`, `f = λ − L`,
     /// each `T_L` bilinear in level L (eight reads; four where λ is clamped to an end).
@@ -231,6 +233,7 @@ impl MipMap {
     }
 
     /// Trilinear filtering at a given λ (clamped to the pyramid), at `st`.
+    // ANCHOR: trilinear_at
     pub fn trilinear_at(&self, lambda: f32, st: Vec2) -> Lookup {
         let lambda = self.clamp_lambda(lambda);
         let level = lambda.floor() as usize;
@@ -242,6 +245,7 @@ impl MipMap {
             lower.lerp(self.bilinear(level + 1, st), f)
         }
     }
+    // ANCHOR_END: trilinear_at
 
     /// A mipmap lookup with `filter`, λ by `rule`.
     pub fn lookup(&self, footprint: &Footprint, filter: MipFilter, rule: LevelRule) -> Lookup {

@@ -110,6 +110,7 @@ pub fn bilinear(texture: &Texture, st: Vec2) -> Lookup {
 ///
 /// This is the cheapest supersampling: it catches detail at the scale of the
 /// pixel, not finer, so it still aliases where a pixel covers many texels.
+// ANCHOR: crow
 pub fn crow(texture: &Texture, corners: [Vec2; 4]) -> Lookup {
     let sum: Color = corners.iter().map(|c| texture.nearest(c.x, c.y)).sum();
     Lookup {
@@ -117,6 +118,7 @@ pub fn crow(texture: &Texture, corners: [Vec2; 4]) -> Lookup {
         texel_reads: 4,
     }
 }
+// ANCHOR_END: crow
 
 /// The filters that look a texture up once per pixel from its [`Footprint`].
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -94,6 +94,7 @@ impl SummedAreaTable {
     /// and the table entries read (9).
     ///
     /// Negative `x` or `y` work too: the integral is then signed, as `∫_0^x = −∫_x^0`.
+    // ANCHOR: integral
     pub fn integral(&self, x: f64, y: f64) -> (DVec3, u32) {
         let (w, h) = (self.width as f64, self.height as f64);
         let (qx, qy) = ((x / w).floor(), (y / h).floor());
@@ -106,11 +107,13 @@ impl SummedAreaTable {
             + self.within(rx, ry);
         (sum, 1 + 2 + 2 + 4)
     }
+    // ANCHOR_END: integral
 
     /// The average of the texture over the rectangle `[lo, hi]` in *texels* of level 0
     /// (36 table entries read).
     ///
     /// An empty rectangle (no area) gives the texel at `lo`.
+    // ANCHOR: box_average
     pub fn box_average(&self, lo: DVec2, hi: DVec2) -> Lookup {
         let (w, h) = (self.width as f64, self.height as f64);
         let (lo, hi) = match self.wrap {
@@ -146,6 +149,7 @@ impl SummedAreaTable {
             texel_reads: r1 + r2 + r3 + r4,
         }
     }
+    // ANCHOR_END: box_average
 
     /// The average over the axis-aligned bounding rectangle of `footprint`'s parallelogram.
     ///
