@@ -68,6 +68,7 @@ pub fn draw_chapter_quad(
     env: TexEnv,
     color: Color,
 ) -> Result<Gl, GlError> {
+    // ANCHOR: steps
     let mut gl = Gl::new(size, size);
     // 1. A texture object, bound.
     let id = gl.gen_textures(1)[0];
@@ -91,6 +92,7 @@ pub fn draw_chapter_quad(
         gl.vertex(x, y, 0.0);
     }
     gl.end()?;
+    // ANCHOR_END: steps
     Ok(gl)
 }
 

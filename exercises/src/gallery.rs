@@ -90,4 +90,5 @@ figures! {
     texture / fig5_26_grass_and_sky = "../../texture/examples/fig5_26_grass_and_sky.rs",
     texture / fig5_27_bump_spheres = "../../texture/examples/fig5_27_bump_spheres.rs",
     texture / fig5_28_granite = "../../texture/examples/fig5_28_granite.rs",
+    radiosity / form_factors = "../../radiosity/examples/form_factors.rs",
 }

@@ -16,7 +16,11 @@ const SECTIONS: [&str; 7] = [
 ];
 
 /// Examples that are tools rather than figures (they take command-line input).
-const NOT_FIGURES: [&str; 2] = ["shading/frame_rate", "raytrace/primary_rays"];
+const NOT_FIGURES: [&str; 3] = [
+    "shading/frame_rate",
+    "raytrace/primary_rays",
+    "radiosity/empty_cube",
+];
 
 #[test]
 fn every_example_of_every_section_is_in_the_gallery() {
