@@ -84,11 +84,11 @@
 //! [`radiosity::form_factor`], and the example `radiosity/examples/empty_cube.rs`.
 
 use glam::DVec3;
-use radiosity::form_factor::{form_factor_matrix, Method};
+use radiosity::Patch;
+use radiosity::form_factor::{Method, form_factor_matrix};
 use radiosity::progressive::progressive_refinement;
 use radiosity::solve::{SolveError, SolveOptions};
-use radiosity::system::{empty_cube, CubeFace, RadiositySystem};
-use radiosity::Patch;
+use radiosity::system::{CubeFace, RadiositySystem, empty_cube};
 
 /// The empty unit cube with `n × n` patches per face (y up, the ceiling's centre square
 /// emitting 1), reflectance `rho` everywhere except the wall x = 0, which has `wall`.

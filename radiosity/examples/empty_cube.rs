@@ -25,10 +25,10 @@
 //! 64), `--rays R` (rays per patch, default 4096), `--print-matrix` (print
 //! the augmented matrix [I − PF | E] first; best with `--n 1`).
 
-use radiosity::form_factor::{form_factor_matrix, FormFactors, Method};
+use radiosity::form_factor::{FormFactors, Method, form_factor_matrix};
 use radiosity::progressive::progressive_refinement;
-use radiosity::solve::{gauss_seidel, jacobi, SolveError, SolveOptions};
-use radiosity::system::{empty_cube, CubeFace, RadiositySystem};
+use radiosity::solve::{SolveError, SolveOptions, gauss_seidel, jacobi};
+use radiosity::system::{CubeFace, RadiositySystem, empty_cube};
 
 /// The residual every solver must reach.
 const TOLERANCE: f64 = 1e-6;

@@ -29,7 +29,7 @@
 //! It tends to zero as the unshot light does. After every shot the residual
 //! ‖E − (I − P F) B‖_∞ is recorded, of B and of the displayed B.
 
-use crate::solve::{SolveError, SolveOptions, DIVERGENCE_FACTOR};
+use crate::solve::{DIVERGENCE_FACTOR, SolveError, SolveOptions};
 use crate::system::RadiositySystem;
 
 /// What one shot did.

@@ -1,10 +1,10 @@
 //! The radiosity solvers (Eqs. 5.19-5.23) against the direct solution, on hand-made closed
 //! scenes and on the empty cube of `shared/bench/radiosity.md`.
 
-use radiosity::form_factor::{form_factor_matrix, Method};
-use radiosity::progressive::{progressive_refinement, Shooter};
-use radiosity::solve::{gauss_seidel, jacobi, SolveError, SolveOptions};
-use radiosity::system::{empty_cube, CubeFace, RadiositySystem};
+use radiosity::form_factor::{Method, form_factor_matrix};
+use radiosity::progressive::{Shooter, progressive_refinement};
+use radiosity::solve::{SolveError, SolveOptions, gauss_seidel, jacobi};
+use radiosity::system::{CubeFace, RadiositySystem, empty_cube};
 
 /// Two concentric spheres: inner of area 1, outer of area 4, the inner one glowing.
 /// F_12 = 1, F_21 = A1/A2 = 1/4, F_22 = 1 − A1/A2 = 3/4.

@@ -27,12 +27,12 @@ pub mod procedural;
 
 pub mod bump;
 
-pub mod footprint;
-pub mod sampler;
-pub mod mipmap;
-pub mod sat;
-pub mod ewa;
 pub mod checkerboard;
+pub mod ewa;
+pub mod footprint;
 pub mod gl;
+pub mod mipmap;
+pub mod sampler;
+pub mod sat;
 
 pub use texture::{Texture, WrapMode};
