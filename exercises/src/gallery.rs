@@ -91,4 +91,8 @@ figures! {
     texture / fig5_27_bump_spheres = "../../texture/examples/fig5_27_bump_spheres.rs",
     texture / fig5_28_granite = "../../texture/examples/fig5_28_granite.rs",
     radiosity / form_factors = "../../radiosity/examples/form_factors.rs",
+    radiosity / chart_solvers = "../../radiosity/examples/chart_solvers.rs",
+    radiosity / fig5_36_cornell_box = "../../radiosity/examples/fig5_36_cornell_box.rs",
+    radiosity / fig5_38_colour_bleeding = "../../radiosity/examples/fig5_38_colour_bleeding.rs",
+    radiosity / cornell_with_tracer = "../../radiosity/examples/cornell_with_tracer.rs",
 }

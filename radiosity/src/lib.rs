@@ -12,11 +12,17 @@
 //! | [`system`] | the matrix (I − P F) B = E, printed and solved directly | (5.19)-(5.23) | `empty_cube` (tool) |
 //! | [`solve`] | Jacobi and Gauss-Seidel, the residual, `SolveError` | (5.23) | `empty_cube` (tool) |
 //! | [`progressive`] | progressive refinement (shooting) with the ambient term | (5.23) | `empty_cube` (tool) |
+//! | [`cornell`] | the Cornell box from its measured data: patches, the light cut out of the ceiling | (5.19) | `fig5_36_cornell_box`, `fig5_38_colour_bleeding` |
+//! | [`display`] | vertex radiosities averaged from the patches, Gouraud display, tone to sRGB | | `fig5_36_cornell_box`, `cornell_with_tracer` (Extra 5.5b) |
+//! | [`hierarchical`] | hierarchical radiosity: quadtrees, links by a refinement oracle, push-pull | (5.23) | `chart_solvers` (Chart 5.5b) |
 
 pub mod patch;
 pub mod form_factor;
 pub mod system;
 pub mod solve;
 pub mod progressive;
+pub mod cornell;
+pub mod display;
+pub mod hierarchical;
 
 pub use patch::Patch;

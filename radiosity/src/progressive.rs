@@ -128,6 +128,7 @@ impl<'a> Shooter<'a> {
         let system = self.system;
         let (rho, a) = (system.reflectance(), system.area());
         let unshot = &mut self.unshot;
+        // ANCHOR: shot
         let i = (0..system.len())
             .max_by(|&p, &q| (a[p] * unshot[p]).total_cmp(&(a[q] * unshot[q])))
             .unwrap_or(0);
@@ -138,6 +139,7 @@ impl<'a> Shooter<'a> {
             *b += received;
             *d += received;
         }
+        // ANCHOR_END: shot
         Shot {
             patch: i,
             residual: system.residual(&self.radiosity),

@@ -241,19 +241,23 @@ fn iterate(
         }
         match sweep {
             Sweep::Jacobi => {
+                // ANCHOR: jacobi_sweep
                 let old = b.clone();
                 for i in 0..n {
                     let row = &f[i * n..(i + 1) * n];
                     let gathered: f64 = row.iter().zip(&old).map(|(f, b)| f * b).sum();
                     b[i] = e[i] + rho[i] * gathered;
                 }
+                // ANCHOR_END: jacobi_sweep
             }
             Sweep::GaussSeidel => {
+                // ANCHOR: gauss_seidel_sweep
                 for i in 0..n {
                     let row = &f[i * n..(i + 1) * n];
                     let others: f64 = (0..n).filter(|&j| j != i).map(|j| row[j] * b[j]).sum();
                     b[i] = (e[i] + rho[i] * others) / (1.0 - rho[i] * row[i]);
                 }
+                // ANCHOR_END: gauss_seidel_sweep
             }
         }
         residual = system.residual(&b);

@@ -195,6 +195,7 @@ impl RadiositySystem {
                 }
             }
         }
+        // ANCHOR: row_gain
         for i in 0..self.n {
             let row_sum: f64 = self.f[i * self.n..(i + 1) * self.n].iter().sum();
             if self.rho[i] * row_sum >= 1.0 {
@@ -205,6 +206,7 @@ impl RadiositySystem {
                 });
             }
         }
+        // ANCHOR_END: row_gain
         Ok(())
     }
 

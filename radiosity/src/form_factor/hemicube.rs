@@ -74,6 +74,7 @@ impl Hemicube {
         Hemicube { resolution }
     }
 
+    // ANCHOR: delta_form_factors
     /// ΔA = (2/N)²: the area of one pixel on a face of the cube of side 2.
     fn pixel_area(&self) -> f64 {
         let d = 2.0 / self.resolution as f64;
@@ -106,6 +107,7 @@ impl Hemicube {
         let s = y * y + z * z + 1.0;
         z * self.pixel_area() / (PI * s * s)
     }
+    // ANCHOR_END: delta_form_factors
 
     /// The sum of all delta form factors of the five faces; 1 only in the limit N → ∞.
     ///
