@@ -16,13 +16,13 @@
 //! | [`display`] | vertex radiosities averaged from the patches, Gouraud display, tone to sRGB | | `fig5_36_cornell_box`, `cornell_with_tracer` (Extra 5.5b) |
 //! | [`hierarchical`] | hierarchical radiosity: quadtrees, links by a refinement oracle, push-pull | (5.23) | `chart_solvers` (Chart 5.5b) |
 
-pub mod patch;
-pub mod form_factor;
-pub mod system;
-pub mod solve;
-pub mod progressive;
 pub mod cornell;
 pub mod display;
+pub mod form_factor;
 pub mod hierarchical;
+pub mod patch;
+pub mod progressive;
+pub mod solve;
+pub mod system;
 
 pub use patch::Patch;
