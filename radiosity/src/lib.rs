@@ -7,7 +7,7 @@
 //!
 //! | module | what it holds | equations | figures (examples) |
 //! |---|---|---|---|
-//! | [`patch`] | patches with reflectance ρ and emission E | (5.19) | |
+//! | [`patch`] | patches with reflectance ρ and emission E; patches from a triangle mesh cut to a target size | (5.19) | |
 //! | [`form_factor`] | form factors F_ij: closed forms, the hemicube, ray sampling | F_ij of (5.19) | `form_factors` (Extra 5.5a) |
 //! | [`system`] | the matrix (I − P F) B = E, printed and solved directly | (5.19)-(5.23) | `empty_cube` (tool) |
 //! | [`solve`] | Jacobi and Gauss-Seidel, the residual, `SolveError` | (5.23) | `empty_cube` (tool) |

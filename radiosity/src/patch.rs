@@ -72,3 +72,96 @@ impl Patch {
         sum / total
     }
 }
+
+/// Patches from a triangle mesh, each triangle cut into `k²` similar triangles no longer than `target_size`.
+///
+/// A triangle whose longest edge is `e` is cut with `k = ⌈e / target_size⌉`
+/// into `k²` triangles by the lines parallel to its edges at `1/k` steps,
+/// so every patch keeps the triangle's orientation (front = counter-
+/// clockwise) and the patch areas add up to the mesh's. All patches get the
+/// same `reflectance` and `emission`. Zero-area triangles give no patches.
+/// (Quads can be given as two triangles; the Cornell box's quads are cut
+/// into quads by [`crate::cornell`].)
+///
+/// ```
+/// use radiosity::patch::patches_from_mesh;
+/// use glam::{DVec3, Vec3};
+/// let tri = shading::Mesh::from_triangles(vec![Vec3::ZERO, Vec3::X * 2.0, Vec3::Y * 2.0], vec![[0, 1, 2]]);
+/// let patches = patches_from_mesh(&tri, 1.0, DVec3::splat(0.5), DVec3::ZERO);
+/// // The longest edge is 2√2, so k = 3: nine patches of area 2/9 each.
+/// assert_eq!(patches.len(), 9);
+/// assert!((patches.iter().map(|p| p.area()).sum::<f64>() - 2.0).abs() < 1e-6);
+/// ```
+pub fn patches_from_mesh(
+    mesh: &shading::Mesh,
+    target_size: f64,
+    reflectance: DVec3,
+    emission: DVec3,
+) -> Vec<Patch> {
+    assert!(target_size > 0.0, "the target size must be positive");
+    let mut patches = Vec::new();
+    for t in 0..mesh.triangle_count() {
+        let [a, b, c] = mesh.triangle_positions(t).map(|p| p.as_dvec3());
+        if (b - a).cross(c - a).length() == 0.0 {
+            continue;
+        }
+        let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+        let k = (longest / target_size).ceil().max(1.0) as usize;
+        // The point with barycentric steps (i, j) from a towards b and c.
+        let at = |i: usize, j: usize| {
+            a + (b - a) * (i as f64 / k as f64) + (c - a) * (j as f64 / k as f64)
+        };
+        for i in 0..k {
+            for j in 0..k - i {
+                patches.push(Patch::new(
+                    vec![at(i, j), at(i + 1, j), at(i, j + 1)],
+                    reflectance,
+                    emission,
+                ));
+                if i + j + 1 < k {
+                    patches.push(Patch::new(
+                        vec![at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)],
+                        reflectance,
+                        emission,
+                    ));
+                }
+            }
+        }
+    }
+    patches
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    #[test]
+    fn patches_from_a_mesh_cover_its_area_keep_its_orientation_and_respect_the_target_size() {
+        let mesh = shading::sphere::icosphere(1);
+        let target = 0.2;
+        let patches = patches_from_mesh(&mesh, target, DVec3::splat(0.5), DVec3::ZERO);
+        let area: f64 = patches.iter().map(Patch::area).sum();
+        assert!(
+            (area - mesh.surface_area() as f64).abs() < 1e-5 * area,
+            "{area}"
+        );
+        for p in &patches {
+            // Outward, like the sphere's faces, and no edge longer than the target.
+            assert!(p.normal().dot(p.centre()) > 0.0);
+            let v = &p.vertices;
+            for e in 0..3 {
+                assert!((v[e] - v[(e + 1) % 3]).length() <= target + 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn a_zero_area_triangle_gives_no_patch() {
+        let mesh = shading::Mesh::from_triangles(
+            vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0],
+            vec![[0, 1, 2]],
+        );
+        assert!(patches_from_mesh(&mesh, 0.5, DVec3::ONE, DVec3::ZERO).is_empty());
+    }
+}
