@@ -25,8 +25,11 @@
 //! Both trees are *flattened* into one array of 32-byte nodes (a box and two
 //! integers) in which the two children of a node are adjacent and start at
 //! an even index, so a node's two children share one 64-byte cache line and
-//! one fetch. Triangles are copied into leaf order, so a leaf's triangles
-//! are contiguous too.
+//! one fetch. For the traversal each pair of siblings is then stored
+//! transposed, as one 64-byte `Pair`: per axis, one SIMD register holds
+//! both children's faces, so both boxes are slab-tested in a handful of
+//! vector instructions. Triangles are copied into leaf order, so a leaf's
+//! triangles are contiguous too.
 //!
 //! Traversal ([`Bvh::closest_hit`]) is ordered: at an interior node both
 //! children's boxes are slab-tested, the nearer child is visited next and the
@@ -41,7 +44,7 @@ use super::{Accelerator, PrimitiveHit, Stats};
 use crate::aabb::{Aabb, Bounded, gamma};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
-use glam::{DVec2, Vec3};
+use glam::{DVec2, Vec3, Vec3A, Vec4, Vec4Swizzles};
 
 /// How a node's triangles are split between its two children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,6 +82,9 @@ pub const MAX_SAH_DEPTH: usize = 64;
 /// The traversal stack's size: deeper than any tree the build makes (`MAX_SAH_DEPTH + 32`).
 const STACK_SIZE: usize = MAX_SAH_DEPTH + 40;
 
+/// The stack size used for trees at most this deep (nearly all): clearing 256 bytes per ray instead of 832 is measurably cheaper.
+const SHORT_STACK_SIZE: usize = 32;
+
 /// One node of a flattened hierarchy: its box and either two children or a run of triangles. 32 bytes.
 ///
 /// `count == 0`: an interior node whose children are `first` and `first + 1`.
@@ -113,6 +119,41 @@ impl Node {
         Aabb {
             min: Vec3::from_array(self.min),
             max: Vec3::from_array(self.max),
+        }
+    }
+}
+
+/// Two sibling nodes (`2p` and `2p + 1`) as the traversal reads them: both boxes in SIMD lanes, and both nodes' `first` and `count`. 64 bytes.
+///
+/// Per axis, the lanes are `[min of 2p, min of 2p + 1, max of 2p, max of 2p + 1]`,
+/// so one `subps`/`mulps` pair gives all four slab `t`s of an axis.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(64))]
+pub(crate) struct Pair {
+    x: Vec4,
+    y: Vec4,
+    z: Vec4,
+    first: [u32; 2],
+    count: [u32; 2],
+}
+
+impl Pair {
+    fn new(a: &Node, b: &Node) -> Pair {
+        let lanes = |k: usize| Vec4::new(a.min[k], b.min[k], a.max[k], b.max[k]);
+        Pair {
+            x: lanes(0),
+            y: lanes(1),
+            z: lanes(2),
+            first: [a.first, b.first],
+            count: [a.count, b.count],
+        }
+    }
+
+    /// The box of node `2p + lane`.
+    fn bounds(&self, lane: usize) -> Aabb {
+        Aabb {
+            min: Vec3::new(self.x[lane], self.y[lane], self.z[lane]),
+            max: Vec3::new(self.x[lane + 2], self.y[lane + 2], self.z[lane + 2]),
         }
     }
 }
@@ -329,12 +370,15 @@ fn widest_axis(e: Vec3) -> usize {
 #[doc(alias = "bounding volume hierarchy")]
 #[derive(Clone, Debug)]
 pub struct Bvh {
-    nodes: Vec<Node>,
+    /// `pairs[p]`: the nodes `2p` and `2p + 1` (of the flattened hierarchy), as the traversal reads them.
+    pairs: Vec<Pair>,
     /// The triangles, in leaf order.
     triangles: Vec<Triangle>,
     /// `indices[k]`: the index (in the slice the tree was built from) of the `k`-th triangle in leaf order.
     indices: Vec<u32>,
     split: Split,
+    /// The most edges from the root to a leaf: the traversal stack never holds more entries.
+    depth: usize,
 }
 
 impl Bvh {
@@ -342,11 +386,16 @@ impl Bvh {
     pub fn new(triangles: &[Triangle], split: Split) -> Bvh {
         let bounds: Vec<Aabb> = triangles.iter().map(Bounded::bounds).collect();
         let Hierarchy { nodes, order } = build_hierarchy(&bounds, split);
+        let depth = tree_depth(&nodes);
         Bvh {
-            nodes,
+            pairs: nodes
+                .chunks_exact(2)
+                .map(|p| Pair::new(&p[0], &p[1]))
+                .collect(),
             triangles: order.iter().map(|&t| triangles[t as usize]).collect(),
             indices: order,
             split,
+            depth,
         }
     }
 
@@ -363,17 +412,34 @@ impl Bvh {
 
     /// The number of nodes (interior and leaves; the unused slot after the root not counted).
     pub fn node_count(&self) -> usize {
-        self.nodes.len().saturating_sub(1)
+        (2 * self.pairs.len()).saturating_sub(1)
     }
 
     /// The number of leaves.
     pub fn leaf_count(&self) -> usize {
-        self.nodes.iter().filter(|n| n.count > 0).count()
+        self.nodes().filter(|n| n.count > 0).count()
     }
 
     /// The box of all the triangles ([`Aabb::EMPTY`] for none).
     pub fn bounds(&self) -> Aabb {
-        self.nodes.first().map_or(Aabb::EMPTY, Node::bounds)
+        self.pairs.first().map_or(Aabb::EMPTY, |p| p.bounds(0))
+    }
+
+    /// Node `k`, unpacked from its pair.
+    fn node(&self, k: usize) -> Node {
+        let (pair, lane) = (&self.pairs[k / 2], k % 2);
+        let b = pair.bounds(lane);
+        Node {
+            min: b.min.to_array(),
+            first: pair.first[lane],
+            max: b.max.to_array(),
+            count: pair.count[lane],
+        }
+    }
+
+    /// All the nodes, in the flattened order (the unused slot 1 included).
+    fn nodes(&self) -> impl Iterator<Item = Node> + '_ {
+        (0..2 * self.pairs.len()).map(|k| self.node(k))
     }
 
     /// The traversal shared by [`Accelerator::closest_hit`] and [`Accelerator::any_hit`] (`ANY`: stop at the first hit).
@@ -381,32 +447,55 @@ impl Bvh {
         &self,
         ray: &Ray,
         t_min: f32,
-        mut t_max: f32,
+        t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
-        if self.nodes.is_empty() {
+        if self.pairs.is_empty() {
             return None;
         }
         let slabs = SlabRay::new(ray);
+        // One compiled loop per case: the common finite-`1/D` ray never checks for the rare axis-parallel one.
+        // A short stack for the usual shallow tree: less to clear per ray.
+        let short = self.depth <= SHORT_STACK_SIZE;
+        match (slabs.finite, short) {
+            (true, true) => {
+                self.walk::<ANY, true, SHORT_STACK_SIZE>(ray, &slabs, t_min, t_max, stats)
+            }
+            (true, false) => self.walk::<ANY, true, STACK_SIZE>(ray, &slabs, t_min, t_max, stats),
+            (false, _) => self.walk::<ANY, false, STACK_SIZE>(ray, &slabs, t_min, t_max, stats),
+        }
+    }
+
+    /// [`Bvh::traverse`]'s loop, for rays whose `1/D` is finite (`FINITE`) or not.
+    fn walk<const ANY: bool, const FINITE: bool, const STACK: usize>(
+        &self,
+        ray: &Ray,
+        slabs: &SlabRay,
+        t_min: f32,
+        mut t_max: f32,
+        stats: &mut Stats,
+    ) -> Option<PrimitiveHit> {
         let watertight = WatertightRay::new(ray);
         let mut node_tests = 1;
         let mut primitive_tests = 0;
         let mut nearest: Option<(usize, f32, Vec3)> = None;
         // Farther children still to visit, with the t at which the ray enters their box.
-        let mut stack = [(0u32, 0.0f32); STACK_SIZE];
+        let mut stack = [(0u32, 0.0f32); STACK];
         let mut top = 0;
         let mut current = 0usize;
-        if slabs.enter(&self.nodes[0], t_min, t_max).is_none() {
+        if slabs.enter::<FINITE>(&self.node(0), t_min, t_max).is_none() {
             stats.node_tests += node_tests;
             return None;
         }
         loop {
-            let node = &self.nodes[current];
-            if node.count == 0 {
-                let left = node.first as usize;
-                let pair = &self.nodes[left..left + 2];
-                let enter_a = slabs.enter(&pair[0], t_min, t_max);
-                let enter_b = slabs.enter(&pair[1], t_min, t_max);
+            let (first, count) = {
+                let pair = &self.pairs[current / 2];
+                (pair.first[current % 2], pair.count[current % 2])
+            };
+            if count == 0 {
+                let left = first as usize;
+                let [enter_a, enter_b] =
+                    slabs.enter_pair::<FINITE>(&self.pairs[left / 2], t_min, t_max);
                 node_tests += 2;
                 match (enter_a, enter_b) {
                     (Some(ta), Some(tb)) => {
@@ -415,7 +504,8 @@ impl Bvh {
                         } else {
                             (left + 1, left)
                         };
-                        stack[top] = (far as u32, ta.max(tb));
+                        // `max_fast`: neither t is NaN, so skip `f32::max`'s NaN handling.
+                        stack[top] = (far as u32, max_fast(ta, tb));
                         top += 1;
                         current = near;
                         continue;
@@ -431,8 +521,8 @@ impl Bvh {
                     (None, None) => {}
                 }
             } else {
-                let run = node.first as usize..(node.first + node.count) as usize;
-                primitive_tests += u64::from(node.count);
+                let run = first as usize..(first + count) as usize;
+                primitive_tests += u64::from(count);
                 for (k, triangle) in self.triangles[run.clone()].iter().enumerate() {
                     if let Some((t, barycentric)) = watertight.intersect(triangle, t_min, t_max) {
                         t_max = t;
@@ -497,10 +587,26 @@ impl Accelerator for Bvh {
     }
 
     fn memory_bytes(&self) -> usize {
-        self.nodes.len() * size_of::<Node>()
+        self.pairs.len() * size_of::<Pair>()
             + self.triangles.len() * size_of::<Triangle>()
             + self.indices.len() * size_of::<u32>()
     }
+}
+
+/// The most edges on a path from the root to a leaf (0 for a lone leaf or no tree).
+fn tree_depth(nodes: &[Node]) -> usize {
+    let mut deepest = 0;
+    let mut pending = vec![(0usize, 0usize)];
+    while let Some((index, depth)) = pending.pop() {
+        let Some(node) = nodes.get(index) else { break };
+        deepest = deepest.max(depth);
+        if node.count == 0 {
+            let first = node.first as usize;
+            pending.push((first, depth + 1));
+            pending.push((first + 1, depth + 1));
+        }
+    }
+    deepest
 }
 
 /// `a < b ? a : b`: one `minss`; not NaN-safe (the slab test below avoids NaN).
@@ -515,15 +621,16 @@ fn max_fast(a: f32, b: f32) -> f32 {
     if a > b { a } else { b }
 }
 
-/// The ray as the slab test needs it: origin, `1/D`, and which box face is near on each axis.
+/// The ray as the slab test needs it: origin and `1/D`, as SIMD vectors.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SlabRay {
-    origin: [f32; 3],
-    inv: [f32; 3],
+    origin: Vec3A,
+    inv: Vec3A,
+    /// Each origin and `1/D` component in all four lanes, for [`SlabRay::enter_pair`].
+    origin4: [Vec4; 3],
+    inv4: [Vec4; 3],
     /// True when every `1/D` component is finite: no `0·∞` can occur.
     finite: bool,
-    /// Per axis: the near face is `max` (D < 0) instead of `min`.
-    negative: [bool; 3],
 }
 
 /// `1 + 2γ₃`: how much the slab test enlarges a box's exit `t`, so rounding never loses a ray through an edge (pbrt §6.8.2).
@@ -535,44 +642,84 @@ impl SlabRay {
     pub(crate) fn new(ray: &Ray) -> SlabRay {
         let inv = ray.direction.recip();
         SlabRay {
-            origin: ray.origin.to_array(),
-            inv: inv.to_array(),
+            origin: ray.origin.into(),
+            inv: inv.into(),
+            origin4: ray.origin.to_array().map(Vec4::splat),
+            inv4: inv.to_array().map(Vec4::splat),
             finite: inv.is_finite(),
-            negative: [0, 1, 2].map(|k| ray.direction[k] < 0.0),
         }
     }
 
     /// The `t` at which the ray enters the node's box within `(t_min, t_max)`, or `None`.
     ///
-    /// Exactly [`Aabb::slab_test`]'s answer. With every `1/D` finite no NaN can
-    /// arise, and the near and far faces are picked by the direction's sign:
-    /// straight-line arithmetic that compiles to `minss`/`maxss`. A ray
-    /// parallel to an axis (`1/D = ±∞`) takes [`Aabb::slab_test`]'s careful path.
+    /// Exactly [`Aabb::slab_test`]'s answer. `FINITE` (every `1/D` finite,
+    /// checked once per ray) means no NaN can arise, and all three axes are
+    /// done at once in SIMD lanes. A ray parallel to an axis (`1/D = ±∞`)
+    /// takes [`Aabb::slab_test`]'s careful path.
     #[inline(always)]
-    fn enter(&self, node: &Node, t_min: f32, t_max: f32) -> Option<f32> {
-        if !self.finite {
+    fn enter<const FINITE: bool>(&self, node: &Node, t_min: f32, t_max: f32) -> Option<f32> {
+        if !FINITE {
             return node.bounds().slab_test(
-                Vec3::from_array(self.origin),
-                Vec3::from_array(self.inv),
+                Vec3::from(self.origin),
+                Vec3::from(self.inv),
                 t_min,
                 t_max,
             );
         }
-        let mut t_enter = t_min;
-        let mut t_exit = t_max;
-        let grow = exit_enlargement();
-        for axis in 0..3 {
-            let (near, far) = if self.negative[axis] {
-                (node.max[axis], node.min[axis])
-            } else {
-                (node.min[axis], node.max[axis])
-            };
-            let t0 = (near - self.origin[axis]) * self.inv[axis];
-            let t1 = (far - self.origin[axis]) * self.inv[axis];
-            t_enter = max_fast(t0, t_enter);
-            t_exit = min_fast(t1 * grow, t_exit);
-        }
+        // The three axes in one SIMD register each: a few `subps`/`mulps` instead of scalar code per axis.
+        let t0 = (Vec3A::from_array(node.min) - self.origin) * self.inv;
+        let t1 = (Vec3A::from_array(node.max) - self.origin) * self.inv;
+        // Ordering by value equals ordering by the direction's sign (a node's
+        // box is never empty, `(x − o)·inv` is monotone in `x`), and costs no select.
+        let near = t0.min(t1);
+        let far = t0.max(t1) * exit_enlargement();
+        let t_enter = max_fast(near.max_element(), t_min);
+        let t_exit = min_fast(far.min_element(), t_max);
         (t_enter <= t_exit).then_some(t_enter)
+    }
+
+    /// [`SlabRay::enter`] for both nodes of a pair at once.
+    #[inline(always)]
+    fn enter_pair<const FINITE: bool>(
+        &self,
+        pair: &Pair,
+        t_min: f32,
+        t_max: f32,
+    ) -> [Option<f32>; 2] {
+        if !FINITE {
+            return [0, 1].map(|lane| {
+                pair.bounds(lane).slab_test(
+                    Vec3::from(self.origin),
+                    Vec3::from(self.inv),
+                    t_min,
+                    t_max,
+                )
+            });
+        }
+        // One axis per SIMD register, both children side by side: 3 `subps` + 3 `mulps` give all 12 slab `t`s.
+        let [x, y, z] = [pair.x, pair.y, pair.z];
+        let tx = (x - self.origin4[0]) * self.inv4[0];
+        let ty = (y - self.origin4[1]) * self.inv4[1];
+        let tz = (z - self.origin4[2]) * self.inv4[2];
+        // Swapping the halves (`zwxy`) puts each child's min-face `t` beside its max-face `t`;
+        // ordering by value is ordering by sign, as in `enter`. Lanes 0 and 1 are the two children.
+        let near = tx
+            .min(tx.zwxy())
+            .max(ty.min(ty.zwxy()))
+            .max(tz.min(tz.zwxy()));
+        let far = tx
+            .max(tx.zwxy())
+            .min(ty.max(ty.zwxy()))
+            .min(tz.max(tz.zwxy()));
+        let t_enter = near.max(Vec4::splat(t_min));
+        // `min(a·g, b·g) = min(a, b)·g` exactly (rounding is monotone), so one `mulps` enlarges all exits.
+        let t_exit = (far * exit_enlargement()).min(Vec4::splat(t_max));
+        let inside = t_enter.cmple(t_exit).bitmask();
+        let t = t_enter.to_array();
+        [
+            (inside & 1 != 0).then_some(t[0]),
+            (inside & 2 != 0).then_some(t[1]),
+        ]
     }
 }
 
@@ -703,9 +850,32 @@ mod tests {
             let slabs = SlabRay::new(&ray);
             assert!(slabs.finite);
             assert_eq!(
-                slabs.enter(&node, 0.0, 10.0),
+                slabs.enter::<true>(&node, 0.0, 10.0),
                 b.slab_test(ray.origin, ray.direction.recip(), 0.0, 10.0)
             );
+        }
+    }
+
+    #[test]
+    fn the_pair_slab_test_agrees_with_the_single_one() {
+        let mut rng = SplitMix64::new(13);
+        for _ in 0..20_000 {
+            let mut nodes = [Node::UNUSED; 2];
+            for node in &mut nodes {
+                node.set_bounds(
+                    Aabb::EMPTY
+                        .grow(random_point(&mut rng, 1.0))
+                        .grow(random_point(&mut rng, 1.0)),
+                );
+            }
+            let pair = Pair::new(&nodes[0], &nodes[1]);
+            let origin = random_point(&mut rng, 3.0);
+            let ray = Ray::new(origin, random_point(&mut rng, 1.0).normalize());
+            let slabs = SlabRay::new(&ray);
+            let t_max = 10.0 * rng.next_f32();
+            let single = nodes.map(|n| slabs.enter::<true>(&n, 0.0, t_max));
+            assert_eq!(slabs.enter_pair::<true>(&pair, 0.0, t_max), single);
+            assert_eq!(slabs.enter_pair::<false>(&pair, 0.0, t_max), single);
         }
     }
 
@@ -721,7 +891,7 @@ mod tests {
             .collect();
         for split in [Split::Median, Split::SurfaceAreaHeuristic] {
             let bvh = Bvh::new(&triangles, split);
-            for node in bvh.nodes.iter().filter(|n| n.count == 0) {
+            for node in bvh.nodes().filter(|n| n.count == 0) {
                 assert_eq!(node.first % 2, 0);
             }
             let mut leaves: Vec<u32> = bvh.indices.clone();
@@ -743,13 +913,16 @@ mod tests {
             })
             .collect();
         let bvh = Bvh::sah(&triangles);
-        for node in bvh.nodes.iter().filter(|n| n.count == 0 && n.first > 0) {
+        for node in bvh.nodes().filter(|n| n.count == 0 && n.first > 0) {
             let b = node.bounds();
-            for child in &bvh.nodes[node.first as usize..node.first as usize + 2] {
+            for child in [
+                bvh.node(node.first as usize),
+                bvh.node(node.first as usize + 1),
+            ] {
                 assert_eq!(b.union(child.bounds()), b);
             }
         }
-        for node in bvh.nodes.iter().filter(|n| n.count > 0) {
+        for node in bvh.nodes().filter(|n| n.count > 0) {
             for tri in &bvh.triangles[node.first as usize..(node.first + node.count) as usize] {
                 assert_eq!(node.bounds().union(tri.bounds()), node.bounds());
             }
