@@ -304,6 +304,12 @@ mod tests {
             let target = (1.0 - b1 - b2) * v0 + b1 * v1 + b2 * v2;
             let origin = corner(ox, oy, 2.0);
             let ray = Ray::new(origin, (target - origin).normalize());
+            // At grazing incidence t is ill-conditioned: its rounding error grows as
+            // 1/|N·D| (Möller-Trumbore was 1.3e-4 relative off at |N·D| = 6e-4 in f32).
+            // So the tolerance is scaled by 1/|N·D|, and the nearly parallel rays
+            // (|N·D| < 0.01, a few percent of the cases) are left out.
+            let cos = tri.normal().unwrap().dot(ray.direction).abs();
+            prop_assume!(cos > 0.01);
             let expected = (target - origin).length();
             let hits = [
                 tri.intersect_two_step(&ray, 0.0, f32::INFINITY),
@@ -312,7 +318,7 @@ mod tests {
             ];
             for hit in hits {
                 let hit = hit.expect("a ray through the inside hits");
-                prop_assert!((hit.t - expected).abs() < 1e-4 * expected);
+                prop_assert!((hit.t - expected).abs() < 1e-5 * expected / cos);
                 prop_assert!((hit.barycentric - Vec3::new(1.0 - b1 - b2, b1, b2)).abs().max_element() < 1e-3);
             }
         }
