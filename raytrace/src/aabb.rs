@@ -152,6 +152,21 @@ impl Aabb {
         t_min: f32,
         t_max: f32,
     ) -> Option<f32> {
+        self.slab_interval(origin, inv_direction, t_min, t_max)
+            .map(|(t_enter, _)| t_enter)
+    }
+
+    /// The interval `[t_enter, t_exit]` of `(t_min, t_max)` in which the ray is inside the box.
+    ///
+    /// The same test as [`Aabb::slab_test`], with both ends: what a structure
+    /// that walks cells or split planes along the ray (kd-tree, octree) needs.
+    pub fn slab_interval(
+        &self,
+        origin: Vec3,
+        inv_direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<(f32, f32)> {
         let mut t_enter = t_min;
         let mut t_exit = t_max;
         for axis in 0..3 {
@@ -175,7 +190,7 @@ impl Aabb {
                 return None;
             }
         }
-        Some(t_enter)
+        Some((t_enter, t_exit))
     }
 
     /// [`slab_test`](Self::slab_test) for a ray (computes `1/D` itself).

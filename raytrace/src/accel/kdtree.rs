@@ -40,7 +40,6 @@ use crate::aabb::{Aabb, Bounded, gamma};
 use crate::accel::{Accelerator, PrimitiveHit, Stats};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
-use glam::Vec3;
 
 /// The number of candidate planes per axis and node, minus one: the node is cut into `32` bins.
 pub const SPLIT_BINS: usize = 32;
@@ -197,7 +196,7 @@ impl KdTree {
         let o = ray.origin;
         let d = ray.direction;
         let inv_d = d.recip();
-        let Some((mut t0, mut t1)) = slab_interval(&self.bounds, o, inv_d, t_min, t_max) else {
+        let Some((mut t0, mut t1)) = self.bounds.slab_interval(o, inv_d, t_min, t_max) else {
             return;
         };
         let mut t_far = t_max;
@@ -260,40 +259,6 @@ impl KdTree {
 /// ```
 pub fn max_depth(triangle_count: usize) -> u32 {
     (8.0 + 1.3 * (triangle_count.max(1) as f32).log2()).round() as u32
-}
-
-/// The interval `[t_enter, t_exit]` of `(t_min, t_max)` in which the ray is inside `bounds`: the slab test with both ends.
-///
-/// As [`Aabb::slab_test`]: an axis with `D_a = 0` is inside always or
-/// never (no `0·∞`), and `t_exit` is enlarged by `1 + 2γ₃`.
-pub(crate) fn slab_interval(
-    bounds: &Aabb,
-    origin: Vec3,
-    inv_direction: Vec3,
-    t_min: f32,
-    t_max: f32,
-) -> Option<(f32, f32)> {
-    let mut t_enter = t_min;
-    let mut t_exit = t_max;
-    for axis in 0..3 {
-        let o = origin[axis];
-        let inv = inv_direction[axis];
-        if inv.is_infinite() {
-            if o < bounds.min[axis] || o > bounds.max[axis] {
-                return None;
-            }
-            continue;
-        }
-        let t0 = (bounds.min[axis] - o) * inv;
-        let t1 = (bounds.max[axis] - o) * inv;
-        let (near, far) = if inv >= 0.0 { (t0, t1) } else { (t1, t0) };
-        t_enter = t_enter.max(near);
-        t_exit = t_exit.min(far * (1.0 + 2.0 * gamma(3)));
-        if t_enter > t_exit {
-            return None;
-        }
-    }
-    Some((t_enter, t_exit))
 }
 
 impl Builder<'_> {
@@ -473,6 +438,7 @@ impl Accelerator for KdTree {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec3;
 
     fn quad_in_plane_x(x: f32, y: f32) -> [Triangle; 2] {
         let a = Vec3::new(x, y, 0.0);

@@ -24,7 +24,6 @@
 
 use crate::aabb::{Aabb, Bounded};
 use crate::accel::grid::{CELL_PAD, triangle_overlaps_box};
-use crate::accel::kdtree::slab_interval;
 use crate::accel::{Accelerator, PrimitiveHit, Stats};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
@@ -211,7 +210,7 @@ impl Octree {
         }
         let inv_d = ray.direction.recip();
         let root = Aabb::new(self.centre - self.half, self.centre + self.half);
-        let Some((t0, t1)) = slab_interval(&root, ray.origin, inv_d, t_min, t_max) else {
+        let Some((t0, t1)) = root.slab_interval(ray.origin, inv_d, t_min, t_max) else {
             return;
         };
         let mut t_far = t_max;
