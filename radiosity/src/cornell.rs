@@ -9,10 +9,9 @@
 //! surface each patch belongs to and which corners patches share, for the
 //! Gouraud display of [`crate::display`].
 //!
-//! The radiosity crate does not depend on a JSON library, so this module
-//! has a small purpose-built reader ([`Json`]) for the file's subset of JSON
-//! (objects, arrays, numbers, strings, booleans, null). Reading the file
-//! rather than copying its numbers into constants keeps one source of truth.
+//! The file is read with `serde_json`, as the tracer reads its scene files;
+//! reading it rather than copying its numbers into constants keeps one
+//! source of truth, and a missing field is an error that names it.
 //!
 //! **The data's traps, and what the loader does about each.**
 //! - *+x points to the viewer's left.* The data is right-handed, y up, and
@@ -49,6 +48,7 @@ use crate::patch::Patch;
 use crate::solve::{Solution, SolveError, SolveOptions, gauss_seidel};
 use crate::system::RadiositySystem;
 use glam::DVec3;
+use serde_json::Value;
 use std::collections::HashMap;
 
 /// The file `assets/cornell_box.json`, embedded in the library.
@@ -207,30 +207,30 @@ impl CornellBox {
     /// without four corners, or a light that is not an axis-aligned
     /// rectangle inside an axis-aligned ceiling of the same plane.
     pub fn parse(text: &str) -> Result<CornellBox, String> {
-        let json = Json::parse(text)?;
-        let rgb = &json.get("derived_linear_srgb")?;
-        let reflectances = rgb.get("reflectance_under_the_box_light")?;
-        let light_radiance = vec3(rgb.get("light_radiance_linear_srgb")?)?;
-        let camera = json.get("camera")?;
-        let film = camera.get("film_width_height_m")?.array()?;
-        let focal = camera.get("focal_length_m")?.number()?;
+        let json: Value = serde_json::from_str(text).map_err(|e| format!("JSON: {e}"))?;
+        let rgb = &json.field("derived_linear_srgb")?;
+        let reflectances = rgb.field("reflectance_under_the_box_light")?;
+        let light_radiance = vec3(rgb.field("light_radiance_linear_srgb")?)?;
+        let camera = json.field("camera")?;
+        let film = camera.field("film_width_height_m")?.items()?;
+        let focal = camera.field("focal_length_m")?.number()?;
         let film_height = film
             .get(1)
             .ok_or("film_width_height_m has two numbers")?
             .number()?;
         let camera = CornellCamera {
-            position: vec3(camera.get("position")?)?,
-            direction: vec3(camera.get("direction")?)?.normalize(),
-            up: vec3(camera.get("up")?)?,
+            position: vec3(camera.field("position")?)?,
+            direction: vec3(camera.field("direction")?)?.normalize(),
+            up: vec3(camera.field("up")?)?,
             vfov_deg: (2.0 * (film_height / 2.0 / focal).atan()).to_degrees(),
         };
         let mut surfaces = Vec::new();
-        for s in json.get("surfaces")?.array()? {
-            let name = s.get("name")?.string()?.to_owned();
-            let material = s.get("material")?.string()?.to_owned();
+        for s in json.field("surfaces")?.items()? {
+            let name = s.field("name")?.text()?.to_owned();
+            let material = s.field("material")?.text()?.to_owned();
             let mut quads = Vec::new();
-            for q in s.get("quads")?.array()? {
-                let v = q.get("vertices")?.array()?;
+            for q in s.field("quads")?.items()? {
+                let v = q.field("vertices")?.items()?;
                 if v.len() != 4 {
                     return Err(format!("a quad of {name} has {} corners, not 4", v.len()));
                 }
@@ -239,7 +239,7 @@ impl CornellBox {
             let (reflectance, emission) = if material == "light" {
                 (DVec3::ZERO, std::f64::consts::PI * light_radiance)
             } else {
-                (vec3(reflectances.get(&material)?)?, DVec3::ZERO)
+                (vec3(reflectances.field(&material)?)?, DVec3::ZERO)
             };
             surfaces.push(Surface {
                 name,
@@ -470,64 +470,30 @@ fn quad_vector_area(q: &[DVec3; 4]) -> DVec3 {
 }
 
 /// A three-number array as a vector.
-fn vec3(json: &Json) -> Result<DVec3, String> {
-    match json.array()? {
+fn vec3(json: &Value) -> Result<DVec3, String> {
+    match json.items()? {
         [x, y, z] => Ok(DVec3::new(x.number()?, y.number()?, z.number()?)),
         other => Err(format!("expected three numbers, found {}", other.len())),
     }
 }
 
-/// A JSON value, as read by the loader's small reader (objects keep their key order).
-#[derive(Clone, Debug, PartialEq)]
-pub enum Json {
-    /// `null`.
-    Null,
-    /// `true` or `false`.
-    Bool(bool),
-    /// A number.
-    Number(f64),
-    /// A string, escapes decoded.
-    String(String),
-    /// An array.
-    Array(Vec<Json>),
-    /// An object's members in the file's order.
-    Object(Vec<(String, Json)>),
+/// Reads the file's fields with errors that name them; the JSON itself is parsed by `serde_json`.
+trait Field {
+    /// The member `key` of an object.
+    fn field(&self, key: &str) -> Result<&Value, String>;
+    /// The elements of an array.
+    fn items(&self) -> Result<&[Value], String>;
+    /// The value of a number.
+    fn number(&self) -> Result<f64, String>;
+    /// The text of a string.
+    fn text(&self) -> Result<&str, String>;
 }
 
-impl Json {
-    /// Parses a complete JSON text.
-    ///
-    /// # Errors
-    /// A message with the byte offset of the first thing it cannot read.
-    ///
-    /// ```
-    /// use radiosity::cornell::Json;
-    /// let v = Json::parse(r#"{"a": [1, 2.5e1, "x\"y"], "b": null}"#).unwrap();
-    /// assert_eq!(v.get("a").unwrap().array().unwrap()[1], Json::Number(25.0));
-    /// ```
-    pub fn parse(text: &str) -> Result<Json, String> {
-        let mut reader = Reader {
-            bytes: text.as_bytes(),
-            at: 0,
-        };
-        let value = reader.value()?;
-        reader.skip_space();
-        if reader.at != reader.bytes.len() {
-            return Err(reader.error("text after the value"));
-        }
-        Ok(value)
-    }
-
-    /// The member `key` of an object.
-    ///
-    /// # Errors
-    /// If this is not an object or has no such member.
-    pub fn get(&self, key: &str) -> Result<&Json, String> {
+impl Field for Value {
+    fn field(&self, key: &str) -> Result<&Value, String> {
         match self {
-            Json::Object(members) => members
-                .iter()
-                .find(|(k, _)| k == key)
-                .map(|(_, v)| v)
+            Value::Object(members) => members
+                .get(key)
                 .ok_or_else(|| format!("no field \"{key}\"")),
             _ => Err(format!(
                 "looked for \"{key}\" in something that is not an object"
@@ -535,192 +501,17 @@ impl Json {
         }
     }
 
-    /// The elements of an array.
-    ///
-    /// # Errors
-    /// If this is not an array.
-    pub fn array(&self) -> Result<&[Json], String> {
-        match self {
-            Json::Array(items) => Ok(items),
-            _ => Err("expected an array".into()),
-        }
+    fn items(&self) -> Result<&[Value], String> {
+        self.as_array()
+            .map(Vec::as_slice)
+            .ok_or_else(|| "expected an array".into())
     }
 
-    /// The value of a number.
-    ///
-    /// # Errors
-    /// If this is not a number.
-    pub fn number(&self) -> Result<f64, String> {
-        match self {
-            Json::Number(x) => Ok(*x),
-            _ => Err("expected a number".into()),
-        }
+    fn number(&self) -> Result<f64, String> {
+        self.as_f64().ok_or_else(|| "expected a number".into())
     }
 
-    /// The text of a string.
-    ///
-    /// # Errors
-    /// If this is not a string.
-    pub fn string(&self) -> Result<&str, String> {
-        match self {
-            Json::String(s) => Ok(s),
-            _ => Err("expected a string".into()),
-        }
-    }
-}
-
-/// A cursor over the bytes of a JSON text.
-struct Reader<'a> {
-    bytes: &'a [u8],
-    at: usize,
-}
-
-impl Reader<'_> {
-    fn error(&self, what: &str) -> String {
-        format!("JSON: {what} at byte {}", self.at)
-    }
-
-    fn skip_space(&mut self) {
-        while self.bytes.get(self.at).is_some_and(u8::is_ascii_whitespace) {
-            self.at += 1;
-        }
-    }
-
-    fn expect(&mut self, byte: u8) -> Result<(), String> {
-        self.skip_space();
-        if self.bytes.get(self.at) == Some(&byte) {
-            self.at += 1;
-            Ok(())
-        } else {
-            Err(self.error(&format!("expected '{}'", byte as char)))
-        }
-    }
-
-    fn literal(&mut self, word: &str, value: Json) -> Result<Json, String> {
-        if self.bytes[self.at..].starts_with(word.as_bytes()) {
-            self.at += word.len();
-            Ok(value)
-        } else {
-            Err(self.error("unknown literal"))
-        }
-    }
-
-    fn value(&mut self) -> Result<Json, String> {
-        self.skip_space();
-        match self.bytes.get(self.at) {
-            Some(b'{') => {
-                self.at += 1;
-                let mut members = Vec::new();
-                self.skip_space();
-                if self.bytes.get(self.at) == Some(&b'}') {
-                    self.at += 1;
-                    return Ok(Json::Object(members));
-                }
-                loop {
-                    self.skip_space();
-                    let key = self.string()?;
-                    self.expect(b':')?;
-                    members.push((key, self.value()?));
-                    self.skip_space();
-                    match self.bytes.get(self.at) {
-                        Some(b',') => self.at += 1,
-                        Some(b'}') => {
-                            self.at += 1;
-                            return Ok(Json::Object(members));
-                        }
-                        _ => return Err(self.error("expected ',' or '}'")),
-                    }
-                }
-            }
-            Some(b'[') => {
-                self.at += 1;
-                let mut items = Vec::new();
-                self.skip_space();
-                if self.bytes.get(self.at) == Some(&b']') {
-                    self.at += 1;
-                    return Ok(Json::Array(items));
-                }
-                loop {
-                    items.push(self.value()?);
-                    self.skip_space();
-                    match self.bytes.get(self.at) {
-                        Some(b',') => self.at += 1,
-                        Some(b']') => {
-                            self.at += 1;
-                            return Ok(Json::Array(items));
-                        }
-                        _ => return Err(self.error("expected ',' or ']'")),
-                    }
-                }
-            }
-            Some(b'"') => Ok(Json::String(self.string()?)),
-            Some(b't') => self.literal("true", Json::Bool(true)),
-            Some(b'f') => self.literal("false", Json::Bool(false)),
-            Some(b'n') => self.literal("null", Json::Null),
-            Some(_) => {
-                let start = self.at;
-                while self
-                    .bytes
-                    .get(self.at)
-                    .is_some_and(|b| b.is_ascii_digit() || b"+-.eE".contains(b))
-                {
-                    self.at += 1;
-                }
-                std::str::from_utf8(&self.bytes[start..self.at])
-                    .ok()
-                    .and_then(|s| s.parse().ok())
-                    .map(Json::Number)
-                    .ok_or_else(|| self.error("bad number"))
-            }
-            None => Err(self.error("unexpected end")),
-        }
-    }
-
-    fn string(&mut self) -> Result<String, String> {
-        if self.bytes.get(self.at) != Some(&b'"') {
-            return Err(self.error("expected a string"));
-        }
-        self.at += 1;
-        let mut out = Vec::new();
-        loop {
-            match self.bytes.get(self.at) {
-                None => return Err(self.error("unterminated string")),
-                Some(b'"') => {
-                    self.at += 1;
-                    return String::from_utf8(out).map_err(|_| self.error("invalid UTF-8"));
-                }
-                Some(b'\\') => {
-                    let escaped = *self
-                        .bytes
-                        .get(self.at + 1)
-                        .ok_or(self.error("bad escape"))?;
-                    self.at += 2;
-                    let c = match escaped {
-                        b'n' => '\n',
-                        b't' => '\t',
-                        b'r' => '\r',
-                        b'b' => '\u{8}',
-                        b'f' => '\u{c}',
-                        b'u' => {
-                            let hex = self
-                                .bytes
-                                .get(self.at..self.at + 4)
-                                .and_then(|h| std::str::from_utf8(h).ok())
-                                .and_then(|h| u32::from_str_radix(h, 16).ok())
-                                .ok_or(self.error("bad \\u escape"))?;
-                            self.at += 4;
-                            char::from_u32(hex).unwrap_or('\u{fffd}')
-                        }
-                        other => other as char,
-                    };
-                    let mut buf = [0; 4];
-                    out.extend_from_slice(c.encode_utf8(&mut buf).as_bytes());
-                }
-                Some(&b) => {
-                    out.push(b);
-                    self.at += 1;
-                }
-            }
-        }
+    fn text(&self) -> Result<&str, String> {
+        self.as_str().ok_or_else(|| "expected a string".into())
     }
 }
