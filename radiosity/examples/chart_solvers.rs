@@ -58,6 +58,8 @@ use radiosity::cornell::CornellBox;
 use radiosity::form_factor::{Method, form_factor_matrix};
 use radiosity::hierarchical::{HierarchicalOptions, Hierarchy};
 use radiosity::patch::Patch;
+use radiosity::solve::{SolveOptions, gauss_seidel};
+use radiosity::system::RadiositySystem;
 use std::error::Error;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -361,6 +363,32 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
         "{n} patches of {PATCH_SIZE_MM} mm; form factors by {RAYS_PER_PATCH} rays per patch in \
          {form_factor_seconds:.2} s, transposed in {transpose_seconds:.3} s"
     );
+
+    // The timed loops below are written out in RGB for the clock's sake; check
+    // that they model the crate's system: the crate's own Gauss-Seidel solution
+    // must leave (next to) no residual by this example's measure.
+    let mut crate_solution = vec![DVec3::ZERO; n];
+    for channel in 0..3 {
+        let system = RadiositySystem::from_patches(&patches, &f, channel);
+        let options = SolveOptions {
+            tolerance: 1e-9,
+            ..SolveOptions::default()
+        };
+        for (b, x) in crate_solution
+            .iter_mut()
+            .zip(gauss_seidel(&system, &options)?.radiosity)
+        {
+            b[channel] = x;
+        }
+    }
+    let (power, max) = scene.residuals(&crate_solution);
+    if power > 1e-6 || max > 1e-6 {
+        return Err(format!(
+            "the chart's system and the crate's disagree: residual {power:e} / {max:e} of the \
+             crate's solution"
+        )
+        .into());
+    }
 
     let (progressive, progressive_ambient) = shooting(&scene);
     let (hierarchical_points, build_seconds, links, leaves) = hierarchical(&scene, &cornell);
