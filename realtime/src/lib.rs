@@ -45,6 +45,15 @@ pub mod simplify;
 pub mod strips;
 pub mod vertex_cache;
 
+pub mod boxes;
+pub mod environment_map;
+pub mod image_error;
+pub mod panorama;
+pub mod view_interpolation;
+pub mod hierarchical_z;
+pub mod housing;
+pub mod pvs;
+
 pub mod tools;
 pub mod viewer;
 

@@ -148,6 +148,14 @@ pub struct Counters {
     pub depth_tests_passed: usize,
     /// Pixels written: to the G-buffer (stage 3: one per depth pass), lit (stage 4), shown (stage 5).
     pub pixels_written: usize,
+    /// Dropped as outside the view frustum: objects (stage 1, by bounding sphere) or
+    /// triangles (stage 2, wholly outside one of its planes).
+    pub culled_frustum: usize,
+    /// Objects stage 1 dropped as hidden by occlusion culling (the cell's potentially
+    /// visible set, or the hierarchical z-buffer's occlusion queries: [`Occlusion`]).
+    pub culled_occluded: usize,
+    /// Triangles stage 2 dropped as back faces.
+    pub culled_back_faces: usize,
 }
 
 /// One stage's counters and time in one frame.
@@ -232,6 +240,11 @@ impl FrameReport {
     /// The triangles drawn: those stage 2 passed to the rasterizer.
     pub fn triangles_drawn(&self) -> usize {
         self.stage(Stage::ViewingTransform).counters.triangles_out
+    }
+
+    /// The objects drawn: those stage 1 passed on.
+    pub fn objects_drawn(&self) -> usize {
+        self.stage(Stage::SceneDescription).counters.objects_out
     }
 
     /// One line per stage: its counters and time (for the exercise and the captions).
@@ -331,6 +344,9 @@ pub struct Frame {
     triangles: Vec<[u32; 3]>,
     triangle_colors: Vec<Vec3>,
     srgb: Vec<u8>,
+    /// The hierarchical z-buffer's depth pass (the occluders' depths) and its pyramid.
+    pub(crate) depth_pass: FrameBuffer<()>,
+    pub(crate) pyramid: crate::hierarchical_z::DepthPyramid,
 }
 
 /// Entries of the linear-to-sRGB table of stage 5.
@@ -351,6 +367,8 @@ impl Frame {
             vertices: Vec::new(),
             triangles: Vec::new(),
             triangle_colors: Vec::new(),
+            depth_pass: FrameBuffer::new(width, height, ()),
+            pyramid: crate::hierarchical_z::DepthPyramid::default(),
             srgb: (0..SRGB_TABLE)
                 .map(|i| {
                     let c = i as f32 / (SRGB_TABLE - 1) as f32;
@@ -397,16 +415,115 @@ pub fn frustum_planes(view_projection: &Mat4) -> [Vec4; 6] {
         .map(|p| p / p.truncate().length().max(f32::MIN_POSITIVE))
 }
 
+/// How stage 1 decides, beyond the view frustum, which objects are hidden (5.6.2, Fig. 5.44).
+///
+/// Occlusion culling drops whole objects that other objects hide, before
+/// any of their vertices is transformed. The chapter's method is computed
+/// ahead of time; the hierarchical z-buffer is its on-line alternative.
+/// Both are *conservative*: an object they drop would not have changed a
+/// single pixel (the tests compare the images bit for bit).
+#[derive(Clone, Copy, Debug, Default)]
+pub enum Occlusion<'a> {
+    /// No occlusion culling.
+    #[default]
+    Off,
+    /// Only the objects in the potentially visible set of the cell holding the eye
+    /// ([`crate::pvs::Pvs`]); an eye outside every cell draws everything.
+    Pvs(&'a crate::pvs::Pvs),
+    /// Occlusion queries against a depth pyramid ([`crate::hierarchical_z`]): the listed
+    /// objects (the occluders: walls, a housing) are drawn into a depth buffer first, and
+    /// every other object whose bounding box is behind that depth everywhere it covers is dropped.
+    HierarchicalZ(&'a [usize]),
+}
+
 /// Renders one frame of `scene` as `camera` sees it into `frame`, stage by stage, and reports.
 ///
 /// `camera.aspect` should be the frame's width over height. The light is a
 /// white directional light from above-left behind the camera, plus the
 /// benchmark's ambient term; each pixel is lit Blinn-Phong as in
-/// `shared/bench/raster.md`, with the object's colour as `KD`.
+/// `shared/bench/raster.md`, with the object's colour as `KD`. No occlusion
+/// culling: [`render_with`] adds it.
 pub fn render(
     scene: &Scene,
     camera: &Camera,
     settings: &Settings,
+    frame: &mut Frame,
+) -> FrameReport {
+    render_with(scene, camera, settings, Occlusion::Off, frame)
+}
+
+/// One object's part of stage 2: its vertices in clip space (with world position and normal),
+/// the triangles kept, and their colours.
+pub(crate) type Part = (Vec<ClipVertex<(Vec3, Vec3)>>, Vec<[u32; 3]>, Vec<Vec3>);
+
+/// Stage 2 for one object at one level: vertices to clip space; back faces (if `cull_back`)
+/// and triangles wholly outside one frustum plane dropped; how many of each.
+///
+/// The hierarchical z-buffer's depth pass calls it too, so the occluders'
+/// depths there are bit for bit those of the frame.
+fn transform_object(
+    scene: &Scene,
+    (k, level): (usize, usize),
+    view_projection: &Mat4,
+    eye: Vec3,
+    cull_back: bool,
+) -> (Part, usize, usize) {
+    let object = &scene.objects[k];
+    let lod = &scene.models[object.model].lod.levels[level];
+    let mesh = &lod.mesh;
+    let normal_matrix = shading::camera::normal_matrix(&object.transform);
+    let normals = mesh.normals.as_deref().unwrap_or(&[]);
+    let vertices: Vec<ClipVertex<(Vec3, Vec3)>> = mesh
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| {
+            let world = object.transform.transform_point3(p);
+            let normal = normals.get(i).map_or(Vec3::ZERO, |&n| normal_matrix * n);
+            ClipVertex {
+                position: *view_projection * world.extend(1.0),
+                varying: (world, normal),
+            }
+        })
+        .collect();
+    let mut triangles = Vec::with_capacity(mesh.triangle_count());
+    let mut colors = Vec::with_capacity(mesh.triangle_count());
+    let (mut back, mut outside) = (0, 0);
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        let [a, b, c] = tri.map(|i| vertices[i as usize]);
+        if cull_back {
+            let (pa, pb, pc) = (a.varying.0, b.varying.0, c.varying.0);
+            if (pa - eye).dot((pb - pa).cross(pc - pa)) >= 0.0 {
+                back += 1;
+                continue; // faces away (or edge-on)
+            }
+        }
+        if outside_one_plane(a.position, b.position, c.position) {
+            outside += 1;
+            continue;
+        }
+        triangles.push(*tri);
+        colors.push(
+            lod.face_colors
+                .as_ref()
+                .map_or(object.color, |f| f[t] * object.color),
+        );
+    }
+    ((vertices, triangles, colors), back, outside)
+}
+
+/// [`render`] with occlusion culling in stage 1 ([`Occlusion`]).
+///
+/// Stage 1 counts the objects it drops as outside the frustum
+/// (`culled_frustum`) and as hidden (`culled_occluded`); stage 2 the
+/// triangles it drops as back faces (`culled_back_faces`) and as outside
+/// the frustum (`culled_frustum`). The hierarchical z-buffer's depth pass
+/// and queries are stage 1's work and time.
+pub fn render_with(
+    scene: &Scene,
+    camera: &Camera,
+    settings: &Settings,
+    occlusion: Occlusion,
     frame: &mut Frame,
 ) -> FrameReport {
     let mut stages = Vec::with_capacity(5);
@@ -421,10 +538,20 @@ pub fn render(
         objects_in: scene.objects.len(),
         ..Counters::default()
     };
+    let pvs_cell = match occlusion {
+        Occlusion::Pvs(pvs) => pvs.cell_of(eye).map(|cell| (pvs, cell)),
+        _ => None,
+    };
     let mut draws: Vec<(usize, usize)> = Vec::new(); // (object, level)
     for (k, object) in scene.objects.iter().enumerate() {
         let chain = &scene.models[object.model].lod;
         c1.triangles_in += chain.levels[0].mesh.triangle_count();
+        if let Some((pvs, cell)) = pvs_cell
+            && !pvs.contains(cell, k)
+        {
+            c1.culled_occluded += 1;
+            continue;
+        }
         let scale = Mat3::from_mat4(object.transform)
             .to_cols_array_2d()
             .iter()
@@ -437,6 +564,7 @@ pub fn render(
                 .iter()
                 .all(|p| p.truncate().dot(centre) + p.w >= -radius);
         if !visible {
+            c1.culled_frustum += 1;
             continue;
         }
         let level = match settings.lod {
@@ -448,9 +576,24 @@ pub fn render(
                 chain.select(ppu, budget)
             }
         };
+        draws.push((k, level));
+    }
+    if let Occlusion::HierarchicalZ(occluders) = occlusion {
+        let before = draws.len();
+        draws = crate::hierarchical_z::cull(
+            scene,
+            &draws,
+            occluders,
+            &view_projection,
+            |draw| transform_object(scene, draw, &view_projection, eye, settings.back_face_culling).0,
+            frame,
+        );
+        c1.culled_occluded += before - draws.len();
+    }
+    for &(k, level) in &draws {
+        let chain = &scene.models[scene.objects[k].model].lod;
         c1.objects_out += 1;
         c1.triangles_out += chain.levels[level].mesh.triangle_count();
-        draws.push((k, level));
     }
     stages.push(StageReport {
         stage: Stage::SceneDescription,
@@ -460,50 +603,9 @@ pub fn render(
 
     // (2) Viewing transform: vertices to clip space, culling.
     let start = Instant::now();
-    type Part = (Vec<ClipVertex<(Vec3, Vec3)>>, Vec<[u32; 3]>, Vec<Vec3>);
-    let parts: Vec<Part> = draws
+    let parts: Vec<(Part, usize, usize)> = draws
         .par_iter()
-        .map(|&(k, level)| {
-            let object = &scene.objects[k];
-            let lod = &scene.models[object.model].lod.levels[level];
-            let mesh = &lod.mesh;
-            let normal_matrix = shading::camera::normal_matrix(&object.transform);
-            let normals = mesh.normals.as_deref().unwrap_or(&[]);
-            let vertices: Vec<ClipVertex<(Vec3, Vec3)>> = mesh
-                .positions
-                .iter()
-                .enumerate()
-                .map(|(i, &p)| {
-                    let world = object.transform.transform_point3(p);
-                    let normal = normals.get(i).map_or(Vec3::ZERO, |&n| normal_matrix * n);
-                    ClipVertex {
-                        position: view_projection * world.extend(1.0),
-                        varying: (world, normal),
-                    }
-                })
-                .collect();
-            let mut triangles = Vec::with_capacity(mesh.triangle_count());
-            let mut colors = Vec::with_capacity(mesh.triangle_count());
-            for (t, tri) in mesh.triangles.iter().enumerate() {
-                let [a, b, c] = tri.map(|i| vertices[i as usize]);
-                if settings.back_face_culling {
-                    let (pa, pb, pc) = (a.varying.0, b.varying.0, c.varying.0);
-                    if (pa - eye).dot((pb - pa).cross(pc - pa)) >= 0.0 {
-                        continue; // faces away (or edge-on)
-                    }
-                }
-                if outside_one_plane(a.position, b.position, c.position) {
-                    continue;
-                }
-                triangles.push(*tri);
-                colors.push(
-                    lod.face_colors
-                        .as_ref()
-                        .map_or(object.color, |f| f[t] * object.color),
-                );
-            }
-            (vertices, triangles, colors)
-        })
+        .map(|&draw| transform_object(scene, draw, &view_projection, eye, settings.back_face_culling))
         .collect();
     frame.vertices.clear();
     frame.triangles.clear();
@@ -512,7 +614,7 @@ pub fn render(
         triangles_in: c1.triangles_out,
         ..Counters::default()
     };
-    for (vertices, triangles, colors) in parts {
+    for ((vertices, triangles, colors), back, outside) in parts {
         let offset = frame.vertices.len() as u32;
         frame.vertices.extend_from_slice(&vertices);
         frame
@@ -520,6 +622,8 @@ pub fn render(
             .extend(triangles.iter().map(|t| t.map(|i| i + offset)));
         frame.triangle_colors.extend_from_slice(&colors);
         c2.vertices += vertices.len();
+        c2.culled_back_faces += back;
+        c2.culled_frustum += outside;
     }
     c2.triangles_out = frame.triangles.len();
     stages.push(StageReport {

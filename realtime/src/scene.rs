@@ -9,7 +9,7 @@
 use crate::lod::LodChain;
 use glam::{Mat4, Vec3};
 use lighting::random::SplitMix64;
-use shading::mesh::Mesh;
+use shading::mesh::{Bounds, Mesh};
 
 /// A model: its name and its levels of detail.
 #[derive(Clone, Debug)]
@@ -118,6 +118,53 @@ impl Scene {
             objects,
             background: BACKGROUND,
         }
+    }
+}
+
+/// The axis-aligned box around `bounds` moved by `transform`: the box of its eight corners moved.
+///
+/// ```
+/// use realtime::scene::world_bounds;
+/// use shading::mesh::Bounds;
+/// use glam::{Mat4, Vec3};
+/// let unit = Bounds { min: Vec3::ZERO, max: Vec3::ONE };
+/// let b = world_bounds(&unit, &Mat4::from_translation(Vec3::X) * Mat4::from_scale(Vec3::new(2.0, 1.0, 1.0)));
+/// assert_eq!((b.min, b.max), (Vec3::X, Vec3::new(3.0, 1.0, 1.0)));
+/// ```
+pub fn world_bounds(bounds: &Bounds, transform: &Mat4) -> Bounds {
+    let mut min = Vec3::INFINITY;
+    let mut max = Vec3::NEG_INFINITY;
+    for k in 0..8 {
+        let corner = Vec3::select(
+            glam::BVec3::new(k & 1 != 0, k & 2 != 0, k & 4 != 0),
+            bounds.max,
+            bounds.min,
+        );
+        let p = transform.transform_point3(corner);
+        min = min.min(p);
+        max = max.max(p);
+    }
+    Bounds { min, max }
+}
+
+impl Scene {
+    /// The world box around object `k`, every level of detail of it included.
+    pub fn object_bounds(&self, k: usize) -> Bounds {
+        let object = &self.objects[k];
+        self.models[object.model]
+            .lod
+            .levels
+            .iter()
+            .filter_map(|l| l.mesh.bounds())
+            .map(|b| world_bounds(&b, &object.transform))
+            .reduce(|a, b| Bounds {
+                min: a.min.min(b.min),
+                max: a.max.max(b.max),
+            })
+            .unwrap_or(Bounds {
+                min: Vec3::ZERO,
+                max: Vec3::ZERO,
+            })
     }
 }
 
