@@ -6,7 +6,7 @@
 //! `viewer`) are listed in [`TOOLS`].
 
 use crate::input::InputMesh;
-use crate::pipeline::{Frame, FrameReport, Settings, render};
+use crate::pipeline::{Frame, FrameReport, LodMode, Occlusion, Settings, render, render_with};
 use crate::scene::Scene;
 use lighting::figure::Figure;
 use shading::camera::Camera;
@@ -14,12 +14,19 @@ use std::error::Error;
 use std::path::Path;
 
 pub mod chart_lod_error;
+pub mod chart_culling;
+pub mod chart_environment_map;
 pub mod chart_lod_frame_rate;
+pub mod chart_panorama;
 pub mod chart_strips_cache;
 pub mod fig5_39_pipeline;
 pub mod fig5_40_lod;
 pub mod fig5_41_lod_levels;
 pub mod fig5_43_strips;
+pub mod environment_maps;
+pub mod fig5_44_occlusion_culling;
+pub mod fig5_45_panorama;
+pub mod lines;
 
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
@@ -30,10 +37,24 @@ pub const ALL: &[Figure] = &[
     chart_lod_frame_rate::FIGURE,
     fig5_43_strips::FIGURE,
     chart_strips_cache::FIGURE,
+    fig5_44_occlusion_culling::FIGURE,
+    chart_culling::FIGURE,
+    environment_maps::FIGURE,
+    chart_environment_map::FIGURE,
+    fig5_45_panorama::FIGURE,
+    chart_panorama::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures.
-pub const TOOLS: &[&str] = &["simplify", "strips", "vertex_cache", "viewer"];
+pub const TOOLS: &[&str] = &[
+    "simplify",
+    "strips",
+    "vertex_cache",
+    "viewer",
+    "occlusion_culling",
+    "environment_map",
+    "view_interpolation",
+];
 
 /// The meshes the section ships (in shading's `assets/`, found at run time), by the bench's rules.
 pub const MESHES: [&str; 2] = ["bunny", "teapot-lowpoly"];
@@ -55,6 +76,44 @@ pub fn render_image(
     let mut frame = Frame::new(width, height);
     let report = render(scene, camera, settings, &mut frame);
     (frame.to_rgb8(), report)
+}
+
+/// The housing of Fig. 5.44 with bunnies and teapots for parts (the meshes from shading's assets).
+pub fn housing() -> Result<crate::housing::Housing, Box<dyn Error>> {
+    let parts = [load_mesh("bunny")?.mesh, load_mesh("teapot-lowpoly")?.mesh];
+    Ok(crate::housing::Housing::new(&parts))
+}
+
+/// The pipeline's settings for the culling figures: full detail (no LOD, so that only culling
+/// changes what is drawn), back faces and the frustum culled.
+pub fn culling_settings() -> Settings {
+    Settings {
+        lod: LodMode::Off,
+        ..Settings::default()
+    }
+}
+
+/// Renders `scene` with `occlusion` at `width × height`: one warm-up frame and the median of
+/// `frames` timed ones (just one frame, untimed, if `frames` is 1); the report and the image.
+pub fn median_frame(
+    scene: &Scene,
+    camera: &Camera,
+    settings: &Settings,
+    occlusion: Occlusion,
+    frames: usize,
+    width: u32,
+    height: u32,
+) -> (FrameReport, image::RgbImage) {
+    let mut frame = Frame::new(width, height);
+    if frames > 1 {
+        render_with(scene, camera, settings, occlusion, &mut frame);
+    }
+    let mut reports: Vec<FrameReport> = (0..frames.max(1))
+        .map(|_| render_with(scene, camera, settings, occlusion, &mut frame))
+        .collect();
+    reports.sort_by(|a, b| a.seconds().total_cmp(&b.seconds()));
+    let median = reports.swap_remove(reports.len() / 2);
+    (median, frame.to_rgb8())
 }
 
 /// Images side by side, `gap` pixels apart on white, rows of `columns`.

@@ -1,4 +1,5 @@
-//! The command-line tools of the section: `simplify`, `strips`, `vertex_cache` (and the `viewer`).
+//! The command-line tools of the section: `simplify`, `strips`, `vertex_cache` (and the `viewer`);
+//! `occlusion_culling`, `environment_map`, `view_interpolation`.
 //!
 //! Each tool is a function from its parsed arguments to its `RESULT` line,
 //! so that tests call it directly; its example (`examples/simplify.rs`, ...)
@@ -12,6 +13,12 @@
 //! RESULT mesh=<name> objects=<k> vertices_sent=<n> per_triangle=<x>
 //! cargo run --release -p realtime --example vertex_cache -- MESH.obj --cache 16 --output OUT.obj
 //! RESULT mesh=<name> acmr16=<x> acmr32=<y>
+//! cargo run --release -p realtime --example occlusion_culling -- --output DIR
+//! RESULT objects=<n> triangles_drawn_with=<a> triangles_drawn_without=<b> ms_with=<x> ms_without=<y>
+//! cargo run --release -p realtime --example environment_map -- --output DIR
+//! RESULT distance=<d> map=<cube|sphere> psnr_db=<x> ms_map=<y> ms_traced=<z>
+//! cargo run --release -p realtime --example view_interpolation -- --output DIR
+//! RESULT baseline=<b> psnr_db=<x> holes_filled=<n> ms_interpolated=<y> ms_rendered=<z>
 //! ```
 //!
 //! Bad input (a missing file, an index out of range, a NaN coordinate, an
@@ -19,9 +26,12 @@
 //! file and line or the flag, exit code 2, and writes nothing: every file is
 //! written whole at the end ([`lighting::output::write_atomically`]).
 
+pub mod environment_map;
+pub mod occlusion_culling;
 pub mod simplify;
 pub mod strips;
 pub mod vertex_cache;
+pub mod view_interpolation;
 
 use clap::Parser;
 use shading::mesh::Mesh;
@@ -72,6 +82,23 @@ pub fn write_obj(path: &Path, mesh: &Mesh, comment: &str) -> Result<(), String> 
         Ok(())
     })
     .map_err(|e| e.to_string())
+}
+
+/// Checks `--output DIR` before any work: an existing path must be a folder (the error names the flag).
+///
+/// Nothing is created here, so a run refused later writes nothing;
+/// [`create_output_folder`] makes the folder just before the files are written.
+pub fn check_output_folder(dir: &Path) -> Result<(), String> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(format!("--output {}: not a folder", dir.display()));
+    }
+    Ok(())
+}
+
+/// Creates `--output DIR` (and its parents) if missing, naming the flag if it cannot.
+pub fn create_output_folder(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("--output {}: cannot create the folder: {e}", dir.display()))
 }
 
 /// The median of `samples` (sorted in place); 0 for none.
