@@ -19,6 +19,7 @@ pub mod chart_environment_map;
 pub mod chart_lod_frame_rate;
 pub mod chart_panorama;
 pub mod chart_strips_cache;
+pub mod chart_view_interpolation;
 pub mod fig5_39_pipeline;
 pub mod fig5_40_lod;
 pub mod fig5_41_lod_levels;
@@ -43,6 +44,7 @@ pub const ALL: &[Figure] = &[
     chart_environment_map::FIGURE,
     fig5_45_panorama::FIGURE,
     chart_panorama::FIGURE,
+    chart_view_interpolation::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures.
