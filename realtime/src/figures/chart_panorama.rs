@@ -1,13 +1,16 @@
 //! Chart 5.6.6: what a panorama viewer gets wrong and what it costs. PSNR of views
 //! re-projected from a cylindrical panorama against the true renders, as the viewer zooms in,
-//! for panoramas of three sizes; and the time of a view, re-projected or rendered, against the
+//! for panoramas of four sizes; and the time of a view, re-projected or rendered, against the
 //! triangles in the scene.
 //!
 //! Views from node 0 of the hall ([`crate::panorama::hall`]) at 320 × 240, level, at eight
 //! pans a turn apart; for each field of view (90° down to 7.5°) the MSE of the eight is
 //! averaged. Zooming in magnifies the panorama's texels (a view of `θ` degrees over 240 rows
-//! puts `240/θ` pixels on a degree, the panorama `W/360`), so the error grows once the view
-//! asks for more detail than the panorama holds. The second panel is the chapter's point
+//! puts `240/θ` pixels on a degree, the panorama `W/360`), which blurs the edges: from 90° to 20°
+//! the error grows at every size. But a PSNR over the whole view also follows how many edges
+//! the view holds, and the views of 10° and below hold mostly flat wall, so there it rises
+//! again (the test `a_reprojected_view_matches_the_true_render_and_zooming_past_the_panorama_blurs_it`
+//! checks it on one view). The second panel is the chapter's point
 //! about image-based rendering: re-projecting costs the same whatever the scene holds, while
 //! rasterizing grows with its triangles (here the hall plus up to a million triangles of
 //! spheres; timing only). Single runs on a shared machine.
@@ -34,10 +37,14 @@ pub const FIGURE: Figure = Figure {
     name: "chart_panorama",
     label: "Chart 5.6.6",
     caption: "Panoramas: PSNR of perspective views re-projected from a cylindrical panorama \
-    against the true renders, as the view zooms in from 90° to 7.5°, for panoramas 1024, 2048 \
-    and 4096 texels round; and the time of one view re-projected and rasterized, against the \
-    triangles in the scene. Zooming past the panorama's resolution blurs the view; the \
-    re-projection's time does not depend on the scene.",
+    against the true renders, as the view zooms in from 90° to 7.5°, for panoramas 512 to 4096 \
+    texels round; and the time of one view re-projected and rasterized, against the triangles \
+    in the scene. Each doubling of the panorama gains a few dB at every zoom. From 90° to 20° \
+    the error grows as the view zooms in, at every size; at 10° and below the eight views hold \
+    mostly flat patches of wall, and a PSNR over the whole view rises again: it follows what \
+    the view holds as well as the zoom. \
+    Re-projection costs about the same whatever the scene holds; rasterizing grows with its \
+    triangles and falls behind past a few tens of thousands.",
     render,
 };
 
@@ -55,7 +62,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let mut csv = String::from("method,param,error,seconds,psnr_db\n");
     let mut zoom_series = Vec::new();
     let mut reproject_seconds = Vec::new();
-    for width in [1024u32, 2048, 4096] {
+    for width in [512u32, 1024, 2048, 4096] {
         let p = Panorama::render(
             &scene,
             HALL_NODES[0],
@@ -172,15 +179,18 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     Ok(FigureOutput {
         files: vec![svg, path_csv],
         measured: format!(
-            "This run: at 60° the panoramas of 1024, 2048 and 4096 texels give {:.1}, {:.1} and \
-             {:.1} dB; zoomed to 7.5°, {:.1}, {:.1} and {:.1} dB. One view rasterized in {:.1} ms \
-             with {} triangles and {:.1} ms with {}; re-projected in {:.1} to {:.1} ms.",
+            "This run: at 60° the panoramas of 512, 1024, 2048 and 4096 texels give {:.1}, {:.1}, \
+             {:.1} and {:.1} dB; zoomed to 7.5°, {:.1}, {:.1}, {:.1} and {:.1} dB. One view \
+             rasterized in {:.1} ms with {} triangles and {:.1} ms with {}; re-projected in {:.1} \
+             to {:.1} ms.",
             at(&zoom_series[0], 60.0),
             at(&zoom_series[1], 60.0),
             at(&zoom_series[2], 60.0),
+            at(&zoom_series[3], 60.0),
             at(&zoom_series[0], 7.5),
             at(&zoom_series[1], 7.5),
             at(&zoom_series[2], 7.5),
+            at(&zoom_series[3], 7.5),
             raster[0].1,
             raster[0].0,
             raster[raster.len() - 1].1,

@@ -9,8 +9,9 @@
 //! of its open side, all looking the same way. As the baseline grows, more
 //! of the middle view was seen by neither reference (the simple fill
 //! guesses it) and the warped pixels of near surfaces spread apart; the
-//! row of views keeps the two used close together. Times are single runs
-//! on a shared machine.
+//! row of views keeps the two used close together. Times are medians of
+//! [`TIMED_RUNS`] runs on a shared machine; the row's time (which renders its two views) is
+//! in the CSV only.
 //!
 //! `cargo run --release -p realtime --example chart_view_interpolation` writes
 //! `out/realtime/chart_view_interpolation.svg`, `.csv` (columns `method,param,error,seconds`:
@@ -38,7 +39,7 @@ pub const FIGURE: Figure = Figure {
     views with depth (holes filled from the other view, then by a simple fill) against its true \
     render, as the baseline between the views grows, with the 28 dB target; the remedy, a row \
     of four views of which the two nearest are used; and the time of a view interpolated or \
-    rendered. Below, the images: references, interpolated view and truth at the default \
+    rendered (medians of 5 runs). Below, the images: references, interpolated view and truth at the default \
     baseline (top) and a wide one (bottom).",
     render,
 };
@@ -55,6 +56,21 @@ pub const DEFAULT_BASELINE: f32 = 0.5;
 /// The baseline of the strip's lower row.
 pub const WIDE_BASELINE: f32 = 4.0;
 
+/// The median time of `TIMED_RUNS` runs of `work` (the machine is shared: one run is noisy).
+fn median_seconds(mut work: impl FnMut()) -> f64 {
+    let mut samples: Vec<f64> = (0..TIMED_RUNS)
+        .map(|_| {
+            let start = Instant::now();
+            work();
+            start.elapsed().as_secs_f64()
+        })
+        .collect();
+    crate::tools::median(&mut samples)
+}
+
+/// Timed runs per point of the time panel.
+pub const TIMED_RUNS: usize = 5;
+
 /// Writes the chart, its CSV and the strip of images into `out_dir`.
 pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let scene = blocks_room();
@@ -63,18 +79,20 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let mut csv = String::from("method,param,error,seconds,psnr_db,holes_filled\n");
     let rms = |psnr: f64| 255.0 * 10f64.powf(-psnr / 20.0);
     let target = camera_at(0.0, aspect);
-    let start = Instant::now();
     let truth = scene.render(&target, w, h);
-    let render_seconds = start.elapsed().as_secs_f64();
+    let render_seconds = median_seconds(|| {
+        scene.render(&target, w, h);
+    });
     let truth8 = truth.to_rgb8();
     let (mut two, mut row, mut times, mut rendered) = (vec![], vec![], vec![], vec![]);
     let mut strip = Vec::new();
     for b in BASELINES {
         let a = scene.render(&camera_at(-0.5 * b, aspect), w, h);
         let c = scene.render(&camera_at(0.5 * b, aspect), w, h);
-        let start = Instant::now();
         let i = interpolate(&a, &c, &target, 0.5, w, h);
-        let seconds = start.elapsed().as_secs_f64();
+        let seconds = median_seconds(|| {
+            interpolate(&a, &c, &target, 0.5, w, h);
+        });
         let image = lighting::output::to_srgb8(&i.image);
         let p = psnr(&image, &truth8, None);
         let _ = writeln!(
