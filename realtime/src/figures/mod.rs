@@ -16,6 +16,7 @@ use std::path::Path;
 pub mod chart_lod_error;
 pub mod chart_culling;
 pub mod chart_environment_map;
+pub mod chart_image_based;
 pub mod chart_lod_frame_rate;
 pub mod chart_panorama;
 pub mod chart_strips_cache;
@@ -45,6 +46,7 @@ pub const ALL: &[Figure] = &[
     fig5_45_panorama::FIGURE,
     chart_panorama::FIGURE,
     chart_view_interpolation::FIGURE,
+    chart_image_based::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures.
