@@ -228,3 +228,133 @@ fn vertex_cache_writes_the_same_triangles_and_prints_both_acmrs() {
     .unwrap_err();
     assert!(e.to_string().contains("--cache") && e.exit_code() == 2);
 }
+
+// ---- the tools of section 5.6.2 ----
+
+use realtime::tools::{environment_map, occlusion_culling, view_interpolation};
+
+/// The `RESULT` line's `key=value` fields.
+fn fields(line: &str) -> std::collections::HashMap<String, String> {
+    assert!(line.starts_with("RESULT "), "{line}");
+    line[7..]
+        .split(' ')
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').expect("key=value");
+            (k.to_owned(), v.to_owned())
+        })
+        .collect()
+}
+
+#[test]
+fn occlusion_culling_writes_the_same_view_twice_and_draws_fewer_triangles_with_culling() {
+    let assets = format!("{}/../shading/assets", env!("CARGO_MANIFEST_DIR"));
+    for method in ["pvs", "hzb"] {
+        let out = scratch(&format!("occlusion_{method}"));
+        let line = occlusion_culling::occlusion_culling(
+            occlusion_culling::Args::try_parse_from([
+                "occlusion_culling",
+                "--output",
+                out.to_str().unwrap(),
+                "--method",
+                method,
+                "--width",
+                "160",
+                "--height",
+                "120",
+                "--frames",
+                "1",
+                "--assets",
+                &assets,
+            ])
+            .unwrap(),
+        )
+        .unwrap();
+        let f = fields(&line);
+        let with: usize = f["triangles_drawn_with"].parse().unwrap();
+        let without: usize = f["triangles_drawn_without"].parse().unwrap();
+        assert!(2 * with <= without, "{line}");
+        assert_eq!(f["objects"], "70");
+        let a = image::open(out.join("with_culling.png")).unwrap().to_rgb8();
+        let b = image::open(out.join("without_culling.png")).unwrap().to_rgb8();
+        assert_eq!((a.width(), a.height()), (160, 120));
+        assert!(a == b, "{method}: the images differ");
+    }
+}
+
+#[test]
+fn view_interpolation_writes_both_views_at_one_size_and_meets_28_db() {
+    let out = scratch("view_interpolation");
+    let line = view_interpolation::view_interpolation(
+        view_interpolation::Args::try_parse_from([
+            "view_interpolation",
+            "--output",
+            out.to_str().unwrap(),
+            "--width",
+            "160",
+            "--height",
+            "120",
+        ])
+        .unwrap(),
+    )
+    .unwrap();
+    let f = fields(&line);
+    assert_eq!(f["baseline"], "0.5");
+    assert!(f["psnr_db"].parse::<f64>().unwrap() >= 28.0, "{line}");
+    let a = image::open(out.join("interpolated.png")).unwrap().to_rgb8();
+    let b = image::open(out.join("truth.png")).unwrap().to_rgb8();
+    assert_eq!(a.dimensions(), b.dimensions());
+}
+
+#[test]
+fn environment_map_writes_the_map_and_traced_reflections_and_meets_30_db() {
+    let out = scratch("environment_map");
+    let line = environment_map::environment_map(
+        environment_map::Args::try_parse_from([
+            "environment_map",
+            "--output",
+            out.to_str().unwrap(),
+            "--width",
+            "200",
+            "--height",
+            "150",
+        ])
+        .unwrap(),
+    )
+    .unwrap();
+    let f = fields(&line);
+    assert!(f["psnr_db"].parse::<f64>().unwrap() >= 30.0, "{line}");
+    assert!(out.join("envmap.png").exists() && out.join("traced.png").exists());
+}
+
+#[test]
+fn the_tools_of_5_6_2_refuse_bad_flags_with_code_2_naming_the_flag() {
+    let cases: [(&str, Vec<&str>, &str); 4] = [
+        ("view_interpolation", vec!["--baseline", "0"], "--baseline"),
+        ("view_interpolation", vec!["--baseline", "x"], "--baseline"),
+        ("occlusion_culling", vec!["--method", "guess"], "--method"),
+        ("environment_map", vec!["--distance", "1"], "--distance"),
+    ];
+    for (tool, extra, flag) in cases {
+        let mut argv = vec![tool, "--output", "unused"];
+        argv.extend(extra);
+        let e = match tool {
+            "view_interpolation" => view_interpolation::Args::try_parse_from(&argv).unwrap_err(),
+            "occlusion_culling" => occlusion_culling::Args::try_parse_from(&argv).unwrap_err(),
+            _ => environment_map::Args::try_parse_from(&argv).unwrap_err(),
+        };
+        assert_eq!(e.exit_code(), 2, "{tool}");
+        assert!(e.to_string().contains(flag), "{tool}: {e}");
+    }
+}
+
+#[test]
+fn an_output_that_is_a_file_is_refused_and_left_alone() {
+    let file = file_with("not_a_folder", b"keep");
+    let e = view_interpolation::view_interpolation(
+        view_interpolation::Args::try_parse_from(["view_interpolation", "--output", &file])
+            .unwrap(),
+    )
+    .unwrap_err();
+    assert!(e.contains("--output") && e.contains("not a folder"), "{e}");
+    assert_eq!(std::fs::read(&file).unwrap(), b"keep");
+}

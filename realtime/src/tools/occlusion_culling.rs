@@ -10,8 +10,8 @@
 //! back-face and view-frustum culling, the pipeline's default), which must
 //! be the same image. `objects` counts the scene's objects; the
 //! triangles are those drawn (after back-face culling); the times are the
-//! median of `--frames` frames after a warm-up. The PVS is built first
-//! (its time and memory are printed to standard error).
+//! median of `--frames` frames after a warm-up. The PVS of the eye's cell
+//! is built first (its rays and time are printed to standard error).
 
 use crate::figures::{culling_settings, median_frame};
 use crate::housing::Housing;
@@ -85,7 +85,9 @@ pub fn occlusion_culling(args: Args) -> Result<String, String> {
         View::Outside => Housing::outside_camera(aspect),
     };
     let start = Instant::now();
-    let pvs = (args.method == Method::Pvs).then(|| housing.build_pvs(&PvsSettings::default()));
+    // Only the eye's cell is needed for one view (`chart_culling` builds and times them all).
+    let pvs = (args.method == Method::Pvs)
+        .then(|| housing.build_pvs_for(&PvsSettings::default(), &[camera.look_from]));
     let build = start.elapsed().as_secs_f64();
     let occlusion = match &pvs {
         Some(pvs) => Occlusion::Pvs(pvs),
@@ -111,7 +113,7 @@ pub fn occlusion_culling(args: Args) -> Result<String, String> {
     png("without_culling.png", &without_image)?;
     if let Some(pvs) = &pvs {
         eprintln!(
-            "PVS: {} cells, {} rays, built in {build:.2} s, {} bytes",
+            "PVS of the eye's cell (of {}): {} rays, built in {build:.2} s; all cells take {} bytes",
             pvs.grid.cell_count(),
             pvs.rays_cast,
             pvs.memory_bytes()
