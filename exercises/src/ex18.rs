@@ -111,7 +111,12 @@ pub struct Technique {
 /// The image size of the measurements.
 pub const SIZE: (u32, u32) = (160, 120);
 
-fn draw(scene: &Scene, camera: &shading::camera::Camera, settings: &Settings, occlusion: Occlusion) -> (image::RgbImage, FrameReport) {
+fn draw(
+    scene: &Scene,
+    camera: &shading::camera::Camera,
+    settings: &Settings,
+    occlusion: Occlusion,
+) -> (image::RgbImage, FrameReport) {
     let mut frame = Frame::new(SIZE.0, SIZE.1);
     let report = render_with(scene, camera, settings, occlusion, &mut frame);
     (frame.to_rgb8(), report)
@@ -185,7 +190,10 @@ fn housing() -> (Housing, shading::camera::Camera) {
     let mut part = shading::sphere::icosphere(2);
     part.uvs = None;
     let housing = Housing::new(&[part]);
-    (housing, Housing::inside_camera(SIZE.0 as f32 / SIZE.1 as f32))
+    (
+        housing,
+        Housing::inside_camera(SIZE.0 as f32 / SIZE.1 as f32),
+    )
 }
 
 /// The three culling methods on the housing from inside, each against the step before it:
@@ -212,7 +220,12 @@ pub fn culling() -> Vec<Technique> {
     let (i_both, r_both) = draw(scene, &camera, &both, Occlusion::Off);
     let pvs = housing.build_pvs_for(&PvsSettings::default(), &[camera.look_from]);
     let (i_pvs, r_pvs) = draw(scene, &camera, &both, Occlusion::Pvs(&pvs));
-    let (i_hz, r_hz) = draw(scene, &camera, &both, Occlusion::HierarchicalZ(&housing.occluders));
+    let (i_hz, r_hz) = draw(
+        scene,
+        &camera,
+        &both,
+        Occlusion::HierarchicalZ(&housing.occluders),
+    );
     vec![
         Technique {
             name: "back-face culling",
@@ -303,7 +316,11 @@ pub fn view_interpolation() -> Technique {
         unit: "triangles rasterized per view",
         before: (12 * scene.boxes.len()) as f64,
         after: 0.0,
-        psnr_db: psnr(&lighting::output::to_srgb8(&i.image), &truth.to_rgb8(), None),
+        psnr_db: psnr(
+            &lighting::output::to_srgb8(&i.image),
+            &truth.to_rgb8(),
+            None,
+        ),
     }
 }
 
@@ -326,7 +343,13 @@ mod tests {
         let all = answer();
         assert_eq!(all.len(), 10);
         for t in &all {
-            assert!(t.after < t.before, "{}: {} -> {}", t.name, t.before, t.after);
+            assert!(
+                t.after < t.before,
+                "{}: {} -> {}",
+                t.name,
+                t.before,
+                t.after
+            );
         }
         for side in [Side::Geometry, Side::Visibility, Side::Images] {
             assert!(all.iter().filter(|t| t.side == side).count() >= 3);

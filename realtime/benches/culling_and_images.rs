@@ -32,7 +32,10 @@ fn culling(c: &mut Criterion) {
         for (label, occlusion) in [
             ("frustum and back faces", Occlusion::Off),
             ("pvs", Occlusion::Pvs(&pvs)),
-            ("hierarchical z", Occlusion::HierarchicalZ(&housing.occluders)),
+            (
+                "hierarchical z",
+                Occlusion::HierarchicalZ(&housing.occluders),
+            ),
         ] {
             group.bench_function(label, |b| {
                 b.iter(|| render_with(&housing.scene, &camera, &settings, occlusion, &mut frame))
@@ -65,7 +68,9 @@ fn image_based(c: &mut Criterion) {
     group.bench_function("render cube map 256", |b| {
         b.iter(|| CubeMap::render(&scene, ball.centre, 256, 0.25 * distance, 4.0 * distance))
     });
-    group.bench_function("shade by cube map", |b| b.iter(|| view.shade(&scene, &cube)));
+    group.bench_function("shade by cube map", |b| {
+        b.iter(|| view.shade(&scene, &cube))
+    });
     group.bench_function("shade by traced reflection", |b| {
         b.iter(|| view.shade(&scene, &TracedReflection { scene: &scene }))
     });
@@ -82,7 +87,9 @@ fn image_based(c: &mut Criterion) {
     };
     let mut group = c.benchmark_group("panorama/320x240");
     group.sample_size(10);
-    group.bench_function("reproject", |b| b.iter(|| panorama.reproject(&direction, w, h)));
+    group.bench_function("reproject", |b| {
+        b.iter(|| panorama.reproject(&direction, w, h))
+    });
     group.bench_function("render", |b| {
         b.iter(|| hall.render(&direction.camera(HALL_NODES[0], aspect), w, h))
     });

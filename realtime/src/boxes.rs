@@ -353,10 +353,8 @@ impl BoxScene {
     pub fn render_by_rays(&self, camera: &Camera, width: u32, height: u32) -> LinearImage {
         let viewport = shading::camera::Viewport::new(width, height);
         LinearImage::from_fn(width, height, |x, y| {
-            let d = camera.direction_through(
-                viewport,
-                shading::camera::Viewport::pixel_centre(x, y),
-            );
+            let d =
+                camera.direction_through(viewport, shading::camera::Viewport::pixel_centre(x, y));
             image::Rgb(self.trace(camera.look_from, d, 0.0).to_array())
         })
     }

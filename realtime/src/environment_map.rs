@@ -275,9 +275,9 @@ pub struct LocalCubeMap<'a> {
 impl Environment for LocalCubeMap<'_> {
     fn radiance(&self, point: Vec3, direction: Vec3) -> Vec3 {
         match ray_box(&self.proxy, point, direction.recip(), 0.0, f32::INFINITY) {
-            Some((_, t_exit)) if t_exit.is_finite() => {
-                self.map.look_up(point + t_exit * direction - self.map.centre)
-            }
+            Some((_, t_exit)) if t_exit.is_finite() => self
+                .map
+                .look_up(point + t_exit * direction - self.map.centre),
             _ => self.map.look_up(direction),
         }
     }
@@ -394,7 +394,8 @@ impl MirrorView {
         height: u32,
     ) -> MirrorView {
         let mesh = shading::sphere::icosphere(BALL_TESSELLATION).transform(
-            glam::Mat4::from_translation(ball.centre) * glam::Mat4::from_scale(Vec3::splat(ball.radius)),
+            glam::Mat4::from_translation(ball.centre)
+                * glam::Mat4::from_scale(Vec3::splat(ball.radius)),
         );
         MirrorView {
             camera: *camera,
@@ -406,7 +407,11 @@ impl MirrorView {
     /// Whether each pixel shows the ball (the pixels a reflection's error is measured over).
     pub fn ball_mask(&self, room: &BoxScene) -> Vec<bool> {
         let ball = room.boxes.len() as u32;
-        self.gbuffer.pixels().iter().map(|s| s.object == ball).collect()
+        self.gbuffer
+            .pixels()
+            .iter()
+            .map(|s| s.object == ball)
+            .collect()
     }
 
     /// The image: the room's own radiance, and on the ball `k_r` times what `environment`
@@ -433,7 +438,9 @@ impl MirrorView {
                 })
                 .collect()
         };
-        LinearImage::from_fn(w, h, |x, y| image::Rgb(colors[(y * w + x) as usize].to_array()))
+        LinearImage::from_fn(w, h, |x, y| {
+            image::Rgb(colors[(y * w + x) as usize].to_array())
+        })
     }
 }
 

@@ -215,7 +215,14 @@ impl Housing {
                 }
             }
         }
-        let outer = [-HALF - 10.0, -HALF, -HALF + ROOM, HALF - ROOM, HALF, HALF + 10.0];
+        let outer = [
+            -HALF - 10.0,
+            -HALF,
+            -HALF + ROOM,
+            HALF - ROOM,
+            HALF,
+            HALF + 10.0,
+        ];
         Housing {
             scene: Scene {
                 models,

@@ -217,7 +217,11 @@ impl Panorama {
                 let x = w * k as f32 / 64.0;
                 [glam::Vec2::new(x, 0.0), glam::Vec2::new(x, h)]
             })
-            .map(|p| cylinder_coordinates(camera.direction_through(viewport, p)).1.abs())
+            .map(|p| {
+                cylinder_coordinates(camera.direction_through(viewport, p))
+                    .1
+                    .abs()
+            })
             .fold(0.0, f32::max)
     }
 
@@ -226,7 +230,14 @@ impl Panorama {
     /// 0 if even the level view does not fit (zoom in first: [`Panorama::max_vfov`]).
     pub fn max_tilt(&self, vfov: f32, aspect: f32) -> f32 {
         let fits = |tilt: f32| {
-            Panorama::reach(&ViewDirection { pan: 0.0, tilt, vfov }, aspect) <= self.y_max
+            Panorama::reach(
+                &ViewDirection {
+                    pan: 0.0,
+                    tilt,
+                    vfov,
+                },
+                aspect,
+            ) <= self.y_max
         };
         if !fits(0.0) {
             return 0.0;
@@ -327,10 +338,7 @@ impl Tour {
                     .enumerate()
                     .filter(|&(b, &pb)| {
                         let to = pb - pa;
-                        b != a
-                            && scene
-                                .cast(pa, to.normalize(), 1e-4, to.length())
-                                .is_none()
+                        b != a && scene.cast(pa, to.normalize(), 1e-4, to.length()).is_none()
                     })
                     .map(|(b, &pb)| {
                         let to = pb - pa;
@@ -366,7 +374,8 @@ impl Tour {
     ) -> Option<usize> {
         let n = &self.nodes[node];
         let camera = view.camera(n.panorama.centre, width as f32 / height as f32);
-        let d = camera.direction_through(Viewport::new(width, height), Viewport::pixel_centre(x, y));
+        let d =
+            camera.direction_through(Viewport::new(width, height), Viewport::pixel_centre(x, y));
         let (theta, h) = cylinder_coordinates(d);
         n.hot_spots
             .iter()
@@ -427,10 +436,26 @@ pub fn hall() -> BoxScene {
         ));
     }
     for (min, max, color) in [
-        (Vec3::new(-5.0, 0.0, -4.5), Vec3::new(-3.5, 0.9, -3.5), Vec3::new(0.8, 0.3, 0.6)),
-        (Vec3::new(3.0, 0.0, 3.2), Vec3::new(4.5, 1.4, 4.4), Vec3::new(0.3, 0.7, 0.8)),
-        (Vec3::new(-1.0, 0.0, 3.5), Vec3::new(0.0, 0.6, 4.5), Vec3::new(0.9, 0.8, 0.3)),
-        (Vec3::new(5.0, 0.0, -4.6), Vec3::new(7.5, 2.0, -3.8), Vec3::new(0.6, 0.5, 0.9)),
+        (
+            Vec3::new(-5.0, 0.0, -4.5),
+            Vec3::new(-3.5, 0.9, -3.5),
+            Vec3::new(0.8, 0.3, 0.6),
+        ),
+        (
+            Vec3::new(3.0, 0.0, 3.2),
+            Vec3::new(4.5, 1.4, 4.4),
+            Vec3::new(0.3, 0.7, 0.8),
+        ),
+        (
+            Vec3::new(-1.0, 0.0, 3.5),
+            Vec3::new(0.0, 0.6, 4.5),
+            Vec3::new(0.9, 0.8, 0.3),
+        ),
+        (
+            Vec3::new(5.0, 0.0, -4.6),
+            Vec3::new(7.5, 2.0, -3.8),
+            Vec3::new(0.6, 0.5, 0.9),
+        ),
     ] {
         boxes.push(SolidBox::plain(min, max, color));
     }

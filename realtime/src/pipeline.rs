@@ -585,7 +585,16 @@ pub fn render_with(
             &draws,
             occluders,
             &view_projection,
-            |draw| transform_object(scene, draw, &view_projection, eye, settings.back_face_culling).0,
+            |draw| {
+                transform_object(
+                    scene,
+                    draw,
+                    &view_projection,
+                    eye,
+                    settings.back_face_culling,
+                )
+                .0
+            },
             frame,
         );
         c1.culled_occluded += before - draws.len();
@@ -605,7 +614,15 @@ pub fn render_with(
     let start = Instant::now();
     let parts: Vec<(Part, usize, usize)> = draws
         .par_iter()
-        .map(|&draw| transform_object(scene, draw, &view_projection, eye, settings.back_face_culling))
+        .map(|&draw| {
+            transform_object(
+                scene,
+                draw,
+                &view_projection,
+                eye,
+                settings.back_face_culling,
+            )
+        })
         .collect();
     frame.vertices.clear();
     frame.triangles.clear();

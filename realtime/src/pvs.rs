@@ -211,7 +211,11 @@ impl Pvs {
         let everything: Vec<u64> = (0..words)
             .map(|w| {
                 let bits = (objects - 64 * w).min(64);
-                if bits == 64 { u64::MAX } else { (1u64 << bits) - 1 }
+                if bits == 64 {
+                    u64::MAX
+                } else {
+                    (1u64 << bits) - 1
+                }
             })
             .collect();
         let per_cell: Vec<(Vec<u64>, u64)> = (0..grid.cell_count())
@@ -326,7 +330,9 @@ pub fn sample_points(
 /// The `6d²` directions of the cube of directions.
 fn directions(d: u32) -> Vec<Vec3> {
     (0..6)
-        .flat_map(|face| (0..d).flat_map(move |a| (0..d).map(move |b| cube_direction(face, a, b, d))))
+        .flat_map(|face| {
+            (0..d).flat_map(move |a| (0..d).map(move |b| cube_direction(face, a, b, d)))
+        })
         .collect()
 }
 

@@ -65,7 +65,9 @@ impl Warped {
 
     /// The number of holes.
     pub fn holes(&self) -> usize {
-        (0..self.distance.len()).filter(|&k| self.is_hole(k)).count()
+        (0..self.distance.len())
+            .filter(|&k| self.is_hole(k))
+            .count()
     }
 
     /// The colours as a linear image (holes black).
@@ -266,11 +268,31 @@ pub fn blocks_room() -> BoxScene {
         ),
     ];
     for (min, max, color) in [
-        (Vec3::new(-2.6, 0.0, -3.5), Vec3::new(-1.4, 1.6, -2.5), Vec3::new(0.85, 0.3, 0.3)),
-        (Vec3::new(0.4, 0.0, -5.5), Vec3::new(1.6, 2.4, -4.5), Vec3::new(0.9, 0.8, 0.3)),
-        (Vec3::new(-0.5, 0.0, -8.0), Vec3::new(0.5, 3.2, -7.0), Vec3::new(0.3, 0.75, 0.6)),
-        (Vec3::new(2.4, 0.0, -2.2), Vec3::new(3.0, 1.0, -1.6), Vec3::new(0.7, 0.4, 0.85)),
-        (Vec3::new(-4.5, 0.0, -6.5), Vec3::new(-3.3, 2.0, -5.5), Vec3::new(0.95, 0.95, 0.9)),
+        (
+            Vec3::new(-2.6, 0.0, -3.5),
+            Vec3::new(-1.4, 1.6, -2.5),
+            Vec3::new(0.85, 0.3, 0.3),
+        ),
+        (
+            Vec3::new(0.4, 0.0, -5.5),
+            Vec3::new(1.6, 2.4, -4.5),
+            Vec3::new(0.9, 0.8, 0.3),
+        ),
+        (
+            Vec3::new(-0.5, 0.0, -8.0),
+            Vec3::new(0.5, 3.2, -7.0),
+            Vec3::new(0.3, 0.75, 0.6),
+        ),
+        (
+            Vec3::new(2.4, 0.0, -2.2),
+            Vec3::new(3.0, 1.0, -1.6),
+            Vec3::new(0.7, 0.4, 0.85),
+        ),
+        (
+            Vec3::new(-4.5, 0.0, -6.5),
+            Vec3::new(-3.3, 2.0, -5.5),
+            Vec3::new(0.95, 0.95, 0.9),
+        ),
     ] {
         boxes.push(SolidBox::plain(min, max, color));
     }
@@ -329,8 +351,16 @@ pub fn interpolate_from_row(
         .collect();
     // The two nearest the middle (x = 0) strictly left and right of it (a view at 0 itself,
     // for an odd count, would be the answer, not an interpolation).
-    let oa = offsets.iter().copied().filter(|&o| o < 0.0).fold(f32::MIN, f32::max);
-    let ob = offsets.iter().copied().filter(|&o| o > 0.0).fold(f32::MAX, f32::min);
+    let oa = offsets
+        .iter()
+        .copied()
+        .filter(|&o| o < 0.0)
+        .fold(f32::MIN, f32::max);
+    let ob = offsets
+        .iter()
+        .copied()
+        .filter(|&o| o > 0.0)
+        .fold(f32::MAX, f32::min);
     let a = scene.render(&camera_at(oa, aspect), width, height);
     let b = scene.render(&camera_at(ob, aspect), width, height);
     let t = -oa / (ob - oa);

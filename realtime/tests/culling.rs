@@ -52,17 +52,33 @@ fn back_face_culling_drops_faces_of_the_closed_walls_and_changes_no_pixel() {
     assert_eq!(frame.to_rgb8().into_raw(), culled);
     let c2 = report.stage(Stage::ViewingTransform).counters;
     assert!(c2.culled_back_faces > 0);
-    assert_eq!(every_face.stage(Stage::ViewingTransform).counters.culled_back_faces, 0);
+    assert_eq!(
+        every_face
+            .stage(Stage::ViewingTransform)
+            .counters
+            .culled_back_faces,
+        0
+    );
     // What went in came out or was counted as culled.
     let c_all = every_face.stage(Stage::ViewingTransform).counters;
-    assert_eq!(c_all.triangles_in, c_all.triangles_out + c_all.culled_frustum);
-    assert_eq!(c2.triangles_in, c2.triangles_out + c2.culled_frustum + c2.culled_back_faces);
+    assert_eq!(
+        c_all.triangles_in,
+        c_all.triangles_out + c_all.culled_frustum
+    );
+    assert_eq!(
+        c2.triangles_in,
+        c2.triangles_out + c2.culled_frustum + c2.culled_back_faces
+    );
 }
 
 #[test]
 fn frustum_culling_from_inside_drops_objects_behind_the_eye_and_counts_them() {
     let h = housing();
-    let (_, report) = draw(&h, &Housing::inside_camera(SIZE.0 as f32 / SIZE.1 as f32), Occlusion::Off);
+    let (_, report) = draw(
+        &h,
+        &Housing::inside_camera(SIZE.0 as f32 / SIZE.1 as f32),
+        Occlusion::Off,
+    );
     let c1 = report.stage(Stage::SceneDescription).counters;
     assert!(c1.culled_frustum > 0, "{c1:?}");
     assert_eq!(c1.objects_in, c1.objects_out + c1.culled_frustum);
@@ -131,7 +147,10 @@ fn a_coarse_pvs_drops_a_visible_part_and_the_dense_one_keeps_it() {
     let (f, pixel, truth) = failure.expect("the coarse PVS drops nothing visible on the path");
     // The remedy: denser sampling, the same frame bit for bit.
     let (remedied, _) = draw(&h, &cameras[f], Occlusion::Pvs(&dense));
-    assert_eq!(remedied[3 * pixel..3 * pixel + 3], truth[3 * pixel..3 * pixel + 3]);
+    assert_eq!(
+        remedied[3 * pixel..3 * pixel + 3],
+        truth[3 * pixel..3 * pixel + 3]
+    );
     assert!(remedied == truth, "frame {f}");
 }
 
@@ -180,7 +199,10 @@ fn the_hierarchical_z_buffer_along_the_path_gives_the_same_image_and_culls_from_
         let (with, report) = draw(&h, camera, Occlusion::HierarchicalZ(&h.occluders));
         assert!(without == with, "frame {f} differs");
         if f < 12 {
-            culled_outside += report.stage(Stage::SceneDescription).counters.culled_occluded;
+            culled_outside += report
+                .stage(Stage::SceneDescription)
+                .counters
+                .culled_occluded;
         }
     }
     // From outside every part is behind the shell.
@@ -203,7 +225,12 @@ fn each_pyramid_texel_is_the_largest_depth_beneath_it() {
         for y in 0..hl {
             for x in 0..wl {
                 let mut largest = f32::NEG_INFINITY;
-                for (cx, cy) in [(2 * x, 2 * y), (2 * x + 1, 2 * y), (2 * x, 2 * y + 1), (2 * x + 1, 2 * y + 1)] {
+                for (cx, cy) in [
+                    (2 * x, 2 * y),
+                    (2 * x + 1, 2 * y),
+                    (2 * x, 2 * y + 1),
+                    (2 * x + 1, 2 * y + 1),
+                ] {
                     if cx < wp && cy < hp {
                         largest = largest.max(dp[(cy * wp + cx) as usize]);
                     }

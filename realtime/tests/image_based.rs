@@ -120,7 +120,10 @@ fn each_texel_of_the_panorama_records_its_own_direction() {
         // The look-up at a texel's own direction is the texel.
         let value = p.look_up(d).unwrap();
         let texel = p.texels[(v * p.width + u) as usize];
-        assert!((value - texel).abs().max_element() < 1e-4, "{value} vs {texel}");
+        assert!(
+            (value - texel).abs().max_element() < 1e-4,
+            "{value} vs {texel}"
+        );
     }
     // Nothing is recorded beyond the cylinder's top.
     assert!(p.look_up(Vec3::new(0.0, 2.0, -1.0)).is_none());
@@ -187,7 +190,10 @@ fn hot_spots_link_the_nodes_that_see_each_other_and_a_click_follows_them() {
         },
     );
     assert_eq!(tour.nodes.len(), HALL_NODES.len());
-    let spot = tour.nodes[0].hot_spots.first().expect("node 0 links somewhere");
+    let spot = tour.nodes[0]
+        .hot_spots
+        .first()
+        .expect("node 0 links somewhere");
     let target = HALL_NODES[spot.target];
     // Look straight at the target node: the centre pixel is on its hot spot.
     let to = target - HALL_NODES[0];

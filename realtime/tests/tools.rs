@@ -275,7 +275,9 @@ fn occlusion_culling_writes_the_same_view_twice_and_draws_fewer_triangles_with_c
         assert!(2 * with <= without, "{line}");
         assert_eq!(f["objects"], "70");
         let a = image::open(out.join("with_culling.png")).unwrap().to_rgb8();
-        let b = image::open(out.join("without_culling.png")).unwrap().to_rgb8();
+        let b = image::open(out.join("without_culling.png"))
+            .unwrap()
+            .to_rgb8();
         assert_eq!((a.width(), a.height()), (160, 120));
         assert!(a == b, "{method}: the images differ");
     }

@@ -67,7 +67,13 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let mut points = Vec::new();
         for d in DISTANCES {
             let c = compare(d, kind, CUBE_SIZE, w, h);
-            let _ = writeln!(csv, "{name},{d},{},{},{}", rms(c.psnr), c.seconds_map, c.psnr);
+            let _ = writeln!(
+                csv,
+                "{name},{d},{},{},{}",
+                rms(c.psnr),
+                c.seconds_map,
+                c.psnr
+            );
             if kind == MapKind::Cube {
                 traced_seconds.push(c.seconds_traced);
             }
@@ -103,7 +109,10 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         points: vec![(x0, 30.0), (x1, 30.0)],
     };
     let mut distance_series = by_distance.clone();
-    distance_series.push(target(DISTANCES[0] as f64, DISTANCES[DISTANCES.len() - 1] as f64));
+    distance_series.push(target(
+        DISTANCES[0] as f64,
+        DISTANCES[DISTANCES.len() - 1] as f64,
+    ));
     let svg = out_dir.join("chart_environment_map.svg");
     plot_lines(
         &svg,

@@ -61,7 +61,10 @@ fn timed<T>(mut work: impl FnMut() -> T) -> (T, f64) {
         last = Some(work());
         samples.push(start.elapsed().as_secs_f64());
     }
-    (last.expect("TIMED_RUNS > 0"), crate::tools::median(&mut samples))
+    (
+        last.expect("TIMED_RUNS > 0"),
+        crate::tools::median(&mut samples),
+    )
 }
 
 /// The RMS difference in 8-bit levels (over `mask`'s pixels, or all).
@@ -131,7 +134,12 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         );
         let (image, seconds) = timed(|| p.reproject(&direction, w, h));
         let e = rms(&lighting::output::to_srgb8(&image), &truth, None);
-        rows.push(Measurement::new("panorama re-projected", &width.to_string(), e, seconds));
+        rows.push(Measurement::new(
+            "panorama re-projected",
+            &width.to_string(),
+            e,
+            seconds,
+        ));
     }
 
     // View interpolation.
@@ -144,7 +152,12 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let b = blocks.render(&camera_at(0.5 * baseline, aspect), w, h);
         let (i, seconds) = timed(|| interpolate(&a, &b, &target, 0.5, w, h));
         let e = rms(&lighting::output::to_srgb8(&i.image), &truth, None);
-        rows.push(Measurement::new("view interpolated", &baseline.to_string(), e, seconds));
+        rows.push(Measurement::new(
+            "view interpolated",
+            &baseline.to_string(),
+            e,
+            seconds,
+        ));
     }
 
     let csv = out_dir.join("chart_image_based.csv");

@@ -87,7 +87,11 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
                 mse += mean_squared_error(&image, &truth, None).unwrap_or(0.0) / 8.0;
             }
             let psnr = 10.0 * (255.0f64 * 255.0 / mse.max(1e-12)).log10();
-            let _ = writeln!(csv, "panorama {width},{vfov},{},{seconds},{psnr}", mse.sqrt());
+            let _ = writeln!(
+                csv,
+                "panorama {width},{vfov},{},{seconds},{psnr}",
+                mse.sqrt()
+            );
             points.push((vfov as f64, psnr));
             reproject_seconds.push(seconds);
         }

@@ -169,8 +169,13 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         ],
         2,
     )?;
-    let png = super::write_png(out_dir, "chart_view_interpolation.png", &side_by_side(&strip, 4, 6))?;
-    let at = |s: &[(f64, f64)], b: f32| s.iter().find(|p| p.0 == b as f64).map_or(f64::NAN, |p| p.1);
+    let png = super::write_png(
+        out_dir,
+        "chart_view_interpolation.png",
+        &side_by_side(&strip, 4, 6),
+    )?;
+    let at =
+        |s: &[(f64, f64)], b: f32| s.iter().find(|p| p.0 == b as f64).map_or(f64::NAN, |p| p.1);
     let last_good = two
         .iter()
         .filter(|p| p.1 >= 28.0)

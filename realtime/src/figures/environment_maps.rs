@@ -47,11 +47,19 @@ fn cross(map: &CubeMap) -> image::RgbImage {
     let n = map.size;
     let mut out = image::RgbImage::from_pixel(4 * n, 3 * n, image::Rgb([255, 255, 255]));
     // (face, column, row) of the cross; faces in the order of `FACES`: +x −x +y −y +z −z.
-    for (face, column, row) in [(1, 0, 1), (5, 1, 1), (0, 2, 1), (4, 3, 1), (2, 1, 0), (3, 1, 2)] {
+    for (face, column, row) in [
+        (1, 0, 1),
+        (5, 1, 1),
+        (0, 2, 1),
+        (4, 3, 1),
+        (2, 1, 0),
+        (3, 1, 2),
+    ] {
         let texels = &map.faces[face];
-        let image = lighting::output::to_srgb8(&lighting::output::LinearImage::from_fn(n, n, |x, y| {
-            image::Rgb(texels[(y * n + x) as usize].to_array())
-        }));
+        let image =
+            lighting::output::to_srgb8(&lighting::output::LinearImage::from_fn(n, n, |x, y| {
+                image::Rgb(texels[(y * n + x) as usize].to_array())
+            }));
         image::imageops::overlay(&mut out, &image, (column * n) as i64, (row * n) as i64);
     }
     out
@@ -59,9 +67,11 @@ fn cross(map: &CubeMap) -> image::RgbImage {
 
 /// The sphere map as an image.
 fn sphere_image(map: &SphereMap) -> image::RgbImage {
-    lighting::output::to_srgb8(&lighting::output::LinearImage::from_fn(map.size, map.size, |x, y| {
-        image::Rgb(map.texels[(y * map.size + x) as usize].to_array())
-    }))
+    lighting::output::to_srgb8(&lighting::output::LinearImage::from_fn(
+        map.size,
+        map.size,
+        |x, y| image::Rgb(map.texels[(y * map.size + x) as usize].to_array()),
+    ))
 }
 
 /// Writes the PNG into `out_dir`.

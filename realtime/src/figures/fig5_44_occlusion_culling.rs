@@ -80,8 +80,15 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     ] {
         let (all, all_image) =
             median_frame(&housing.scene, &camera, &settings, Occlusion::Off, 1, w, h);
-        let (with, image) =
-            median_frame(&housing.scene, &camera, &settings, Occlusion::Pvs(&pvs), 1, w, h);
+        let (with, image) = median_frame(
+            &housing.scene,
+            &camera,
+            &settings,
+            Occlusion::Pvs(&pvs),
+            1,
+            w,
+            h,
+        );
         if image != all_image {
             return Err(format!("the PVS changed the {name} view").into());
         }
@@ -106,7 +113,9 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     }
     // (d): the plan, coloured by the inside view's set.
     let eye = Housing::inside_camera(aspect).look_from;
-    let cell = pvs.cell_of(eye).ok_or("the inside eye is outside the cells")?;
+    let cell = pvs
+        .cell_of(eye)
+        .ok_or("the inside eye is outside the cells")?;
     let (floor, roof) = (housing.shell[0], housing.shell[1]);
     let mut plan = housing.scene.clone();
     plan.objects = (0..housing.scene.objects.len())
@@ -125,11 +134,16 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         .collect();
     plan.objects.push(Object {
         model: 0,
-        transform: Mat4::from_translation(eye - Vec3::splat(0.3)) * Mat4::from_scale(Vec3::splat(0.6)),
+        transform: Mat4::from_translation(eye - Vec3::splat(0.3))
+            * Mat4::from_scale(Vec3::splat(0.6)),
         color: Vec3::new(1.0, 0.05, 0.05),
     });
     panels.push(render_image(&plan, &plan_camera(), &settings, w, h).0);
-    let path = super::write_png(out_dir, "fig5_44_occlusion_culling.png", &side_by_side(&panels, 2, 6))?;
+    let path = super::write_png(
+        out_dir,
+        "fig5_44_occlusion_culling.png",
+        &side_by_side(&panels, 2, 6),
+    )?;
     Ok(FigureOutput {
         files: vec![path],
         measured: format!(

@@ -117,7 +117,13 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         (0usize, level),
         (0, tilted),
         (0, zoomed),
-        (clicked, ViewDirection { vfov: 60.0, ..level }),
+        (
+            clicked,
+            ViewDirection {
+                vfov: 60.0,
+                ..level
+            },
+        ),
     ];
     let mut reprojected = Vec::new();
     let mut truths = Vec::new();
@@ -130,10 +136,19 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         reprojected.push(image);
         truths.push(truth);
     }
-    let views_row = side_by_side(&reprojected.into_iter().chain(truths).collect::<Vec<_>>(), 4, 6);
+    let views_row = side_by_side(
+        &reprojected.into_iter().chain(truths).collect::<Vec<_>>(),
+        4,
+        6,
+    );
     let figure = side_by_side(&[panorama_image(start), views_row], 1, 0);
     let path = super::write_png(out_dir, "fig5_45_panorama.png", &figure)?;
-    let fmt = |v: &[f64]| v.iter().map(|p| format!("{p:.1}")).collect::<Vec<_>>().join(", ");
+    let fmt = |v: &[f64]| {
+        v.iter()
+            .map(|p| format!("{p:.1}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     Ok(FigureOutput {
         files: vec![path],
         measured: format!(

@@ -101,9 +101,17 @@ pub fn plot_lines(
         }
         for (panel, area) in panels.iter().zip(root.split_evenly((rows, columns))) {
             let keep = |&(x, y): &(f64, f64)| {
-                x.is_finite() && y.is_finite() && (!panel.x_log || x > 0.0) && (!panel.y_log || y > 0.0)
+                x.is_finite()
+                    && y.is_finite()
+                    && (!panel.x_log || x > 0.0)
+                    && (!panel.y_log || y > 0.0)
             };
-            let points = || panel.series.iter().flat_map(|s| s.points.iter().filter(|p| keep(p)));
+            let points = || {
+                panel
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().filter(|p| keep(p)))
+            };
             let (x0, x1) = range(points().map(|p| p.0), panel.x_log);
             let (y0, y1) = range(points().map(|p| p.1), panel.y_log);
             match (panel.x_log, panel.y_log) {
@@ -162,15 +170,24 @@ where
             .iter()
             .copied()
             .filter(|&(x, y)| {
-                x.is_finite() && y.is_finite() && (!panel.x_log || x > 0.0) && (!panel.y_log || y > 0.0)
+                x.is_finite()
+                    && y.is_finite()
+                    && (!panel.x_log || x > 0.0)
+                    && (!panel.y_log || y > 0.0)
             })
             .collect();
         chart
             .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?
             .label(s.name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
         if points.len() <= 40 {
-            chart.draw_series(points.into_iter().map(|p| Circle::new(p, 3, color.filled())))?;
+            chart.draw_series(
+                points
+                    .into_iter()
+                    .map(|p| Circle::new(p, 3, color.filled())),
+            )?;
         }
     }
     chart

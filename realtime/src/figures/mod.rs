@@ -3,7 +3,8 @@
 //! Each module holds one figure's scene and rendering; its example
 //! (`cargo run --release -p realtime --example <name>`) and the gallery both
 //! call it through [`ALL`]. The tools (`simplify`, `strips`, `vertex_cache`,
-//! `viewer`) are listed in [`TOOLS`].
+//! `viewer`, `occlusion_culling`, `environment_map`, `view_interpolation`) are listed in
+//! [`TOOLS`].
 
 use crate::input::InputMesh;
 use crate::pipeline::{Frame, FrameReport, LodMode, Occlusion, Settings, render, render_with};
@@ -13,19 +14,19 @@ use shading::camera::Camera;
 use std::error::Error;
 use std::path::Path;
 
-pub mod chart_lod_error;
 pub mod chart_culling;
 pub mod chart_environment_map;
 pub mod chart_image_based;
+pub mod chart_lod_error;
 pub mod chart_lod_frame_rate;
 pub mod chart_panorama;
 pub mod chart_strips_cache;
 pub mod chart_view_interpolation;
+pub mod environment_maps;
 pub mod fig5_39_pipeline;
 pub mod fig5_40_lod;
 pub mod fig5_41_lod_levels;
 pub mod fig5_43_strips;
-pub mod environment_maps;
 pub mod fig5_44_occlusion_culling;
 pub mod fig5_45_panorama;
 pub mod lines;

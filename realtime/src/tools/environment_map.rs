@@ -29,7 +29,9 @@ pub enum Map {
 /// Parses the room's distance: a number of ball radii, at least [`NEAREST_ROOM`] (the camera
 /// must be inside the room) and at most 100,000.
 fn distance(text: &str) -> Result<f32, String> {
-    let d: f32 = text.parse().map_err(|_| format!("{text:?} is not a number"))?;
+    let d: f32 = text
+        .parse()
+        .map_err(|_| format!("{text:?} is not a number"))?;
     if !(NEAREST_ROOM..=1e5).contains(&d) {
         return Err(format!("{d} is outside [{NEAREST_ROOM}, 100000]"));
     }
@@ -69,7 +71,10 @@ pub fn environment_map(args: Args) -> Result<String, String> {
     };
     let c = compare(args.distance, kind, args.size, args.width, args.height);
     super::create_output_folder(&args.output)?;
-    for (name, image) in [("envmap.png", &c.map_image), ("traced.png", &c.traced_image)] {
+    for (name, image) in [
+        ("envmap.png", &c.map_image),
+        ("traced.png", &c.traced_image),
+    ] {
         lighting::output::write_srgb8_png(image, &args.output.join(name))
             .map_err(|e| e.to_string())?;
     }

@@ -96,9 +96,17 @@ pub fn occlusion_culling(args: Args) -> Result<String, String> {
     let settings = culling_settings();
     let frames = args.frames as usize;
     let (w, h) = (args.width, args.height);
-    let (with, with_image) = median_frame(&housing.scene, &camera, &settings, occlusion, frames, w, h);
-    let (without, without_image) =
-        median_frame(&housing.scene, &camera, &settings, Occlusion::Off, frames, w, h);
+    let (with, with_image) =
+        median_frame(&housing.scene, &camera, &settings, occlusion, frames, w, h);
+    let (without, without_image) = median_frame(
+        &housing.scene,
+        &camera,
+        &settings,
+        Occlusion::Off,
+        frames,
+        w,
+        h,
+    );
     let differ = with_image
         .pixels()
         .zip(without_image.pixels())
@@ -106,8 +114,7 @@ pub fn occlusion_culling(args: Args) -> Result<String, String> {
         .count();
     super::create_output_folder(&args.output)?;
     let png = |name: &str, image: &image::RgbImage| {
-        lighting::output::write_srgb8_png(image, &args.output.join(name))
-            .map_err(|e| e.to_string())
+        lighting::output::write_srgb8_png(image, &args.output.join(name)).map_err(|e| e.to_string())
     };
     png("with_culling.png", &with_image)?;
     png("without_culling.png", &without_image)?;

@@ -20,7 +20,9 @@ use std::time::Instant;
 
 /// Parses the baseline: a distance in (0, 20] (the room is 16 wide).
 fn baseline(text: &str) -> Result<f32, String> {
-    let b: f32 = text.parse().map_err(|_| format!("{text:?} is not a number"))?;
+    let b: f32 = text
+        .parse()
+        .map_err(|_| format!("{text:?} is not a number"))?;
     if !(b > 0.0 && b <= 20.0) {
         return Err(format!("{b} is outside (0, 20]"));
     }
