@@ -137,7 +137,8 @@ pub fn render_sphere(variant: Variant, highlight_only: bool) -> LinearImage {
                 shape: Box::new(Sphere::new(Vec3::ZERO, 1.0)),
                 material,
                 hook: hook(variant),
-            }],
+            }]
+            .into(),
             lights: vec![Light::Point {
                 position: Vec3::new(-3.0, 4.0, 6.0),
                 intensity: Vec3::ONE,

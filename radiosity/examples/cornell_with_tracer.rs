@@ -167,7 +167,8 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
                     material: glass,
                     hook: None,
                 },
-            ],
+            ]
+            .into(),
             lights: Vec::new(),
             ambient_light: Color::ONE,
             background: Color::ZERO,

@@ -316,8 +316,7 @@ impl Accelerator for CrateBvh {
                 *t_max = hit.t;
                 nearest = Some(PrimitiveHit {
                     t: hit.t,
-                    triangle: shape.index,
-                    barycentric: hit.barycentric,
+                    primitive: shape.index,
                 });
             }
         };

@@ -14,9 +14,11 @@
 //! | [`sphere`] | the sphere: naive quadratic, the chapter's geometric method (exercise 10), the precise default | | |
 //! | [`plane`] | the infinite plane, with in-plane (u, v) for the checker | | |
 //! | [`triangle`] | the triangle: the chapter's two steps (exercise 9), Möller-Trumbore, watertight | | |
-//! | [`mesh`] | a triangle mesh from `shading` with a simple BVH inside | | |
+//! | [`mesh`] | a triangle mesh from `shading` as one shape; Bezier patches cut as POV-Ray's `bicubic_patch` | | |
+//! | [`sphereflake`] | Haines' sphereflake: 9 children a third the size, recursively (7,381 spheres at level 4) | | `render assets/sphereflake.json` |
 //! | [`offset`] | self-intersection: `SHADOW_EPSILON` and the origin offset scaled to the point's magnitude | | |
-//! | [`accel`] | 5.3.5: acceleration structures behind one trait, checked against brute force | | |
+//! | [`accel`] | 5.3.5: acceleration structures behind one trait, over any bounded primitive, checked against brute force | | Chart 5.3.5, `chart_scene_scale` |
+//! | [`objects`] | the scene's objects as primitives of one acceleration structure, planes beside it | | |
 //! | [`camera`] | the viewing transform: eye, look-at, up, vertical field of view; the primary ray through a pixel | | |
 //! | [`tracer`] | Whitted's `RayTrace(R, ratio, depth)`: three exits, shadow rays, reflection, refraction, total internal reflection, area lights | (5.13)-(5.16) | |
 //! | [`ray_tree`] | the ray tree of one pixel as data, written as JSON | | Fig. 5.20 |
@@ -35,9 +37,11 @@ pub mod mesh;
 pub mod offset;
 pub mod plane;
 pub mod sphere;
+pub mod sphereflake;
 pub mod triangle;
 
 pub mod accel;
+pub mod objects;
 
 pub mod camera;
 pub mod checker;

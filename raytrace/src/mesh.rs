@@ -1,17 +1,12 @@
-//! A triangle mesh as one shape: `shading`'s [`Mesh`] with a simple bounding volume hierarchy inside.
+//! A triangle mesh as one shape: `shading`'s [`Mesh`], whose triangles go into the scene's acceleration structure.
 //!
 //! Testing a ray against every triangle of a 16,000-triangle teapot costs
-//! 16,000 triangle tests per ray. A *bounding volume hierarchy* (BVH) puts
-//! the triangles in a binary tree of boxes: the root's box holds them all,
-//! each node's two children hold the two halves, and a ray skips every
-//! subtree whose box it misses, so it tests a few dozen boxes and
-//! triangles instead.
-//!
-//! This is the simple hierarchy: each node splits its triangles at the
-//! median of their centroids along the axis where the centroids spread
-//! widest, down to leaves of at most [`MAX_LEAF_TRIANGLES`]. Section 5.3.5
-//! (issue #5) compares all the structures (the surface area heuristic,
-//! grids, kd-trees, octrees) on one trait.
+//! 16,000 triangle tests per ray. In a [`World`](crate::tracer::World) the
+//! mesh's triangles are primitives of the scene's one acceleration structure
+//! ([`crate::objects`], section 5.3.5), beside the scene's spheres and the
+//! triangles of its other meshes, so a ray tests a few dozen boxes and
+//! triangles instead. On its own (as [`Intersect`]) a mesh tests every
+//! triangle: the oracle that the structures are checked against.
 //!
 //! Every triangle is tested with the watertight test
 //! ([`Triangle::intersect_watertight`]), so no ray slips between two
@@ -19,30 +14,21 @@
 //! interpolated with the barycentric coordinates, if the mesh has them (a
 //! *shading* normal, as in Phong shading), else the face normal; its
 //! (u, v) are the mesh's interpolated, if it has them, else `(b1, b2)`.
+//!
+//! [`tessellate_patches`] cuts bicubic Bezier patches into triangles the way
+//! POV-Ray's `bicubic_patch { type 1 u_steps a v_steps b }` does, the rule of
+//! the scene files' `tessellation`.
 
 use crate::aabb::{Aabb, Bounded};
 use crate::hit::{Hit, Intersect};
+use crate::objects::{ScenePrimitive, Shape, ShapePrimitives};
 use crate::ray::Ray;
-use crate::triangle::{Triangle, TriangleHit};
-use glam::{Vec2, Vec3};
+use crate::triangle::{Triangle, TriangleHit, WatertightRay};
+use glam::{DVec3, Vec2, Vec3};
 use shading::mesh::Mesh;
+use shading::teapot::BezierPatch;
 
-/// The most triangles a leaf of the hierarchy holds, `4`.
-pub const MAX_LEAF_TRIANGLES: usize = 4;
-
-/// One node of the hierarchy: its box, and either two children or a run of triangles.
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    /// The box around all the node's triangles.
-    bounds: Aabb,
-    /// Interior node: the index of the first child (the second follows it).
-    /// Leaf: the index of its first triangle in `order`.
-    first: u32,
-    /// Leaf: how many triangles; 0 for an interior node.
-    count: u32,
-}
-
-/// A triangle mesh that rays can hit, with a median-split BVH over its triangles.
+/// A triangle mesh that rays can hit.
 ///
 /// ```
 /// use raytrace::{mesh::TriangleMesh, Intersect, Ray};
@@ -55,37 +41,21 @@ struct Node {
 #[derive(Clone, Debug)]
 pub struct TriangleMesh {
     mesh: Mesh,
-    nodes: Vec<Node>,
-    /// The triangle indices, in leaf order.
-    order: Vec<u32>,
+    bounds: Aabb,
 }
 
 impl TriangleMesh {
-    /// The mesh with its hierarchy built (median split, `O(n log n)`).
+    /// The mesh as a shape.
     pub fn new(mesh: Mesh) -> TriangleMesh {
-        let bounds: Vec<Aabb> = (0..mesh.triangle_count())
-            .map(|t| Aabb::from_points(&mesh.triangle_positions(t)))
-            .collect();
-        let centroids: Vec<Vec3> = bounds.iter().map(Aabb::centre).collect();
-        let mut order: Vec<u32> = (0..mesh.triangle_count() as u32).collect();
-        let mut nodes = Vec::with_capacity(2 * order.len().max(1));
-        nodes.push(Node {
-            bounds: Aabb::EMPTY,
-            first: 0,
-            count: 0,
+        let bounds = (0..mesh.triangle_count()).fold(Aabb::EMPTY, |b, t| {
+            b.union(Aabb::from_points(&mesh.triangle_positions(t)))
         });
-        build(&mut nodes, 0, &mut order, 0, &bounds, &centroids);
-        TriangleMesh { mesh, nodes, order }
+        TriangleMesh { mesh, bounds }
     }
 
     /// The mesh this shape was built from.
     pub fn mesh(&self) -> &Mesh {
         &self.mesh
-    }
-
-    /// The number of nodes of the hierarchy (interior and leaves).
-    pub fn node_count(&self) -> usize {
-        self.nodes.len()
     }
 
     /// Triangle `t` of the mesh.
@@ -94,140 +64,47 @@ impl TriangleMesh {
         Triangle::new(a, b, c)
     }
 
-    /// The nearest hit by testing every triangle, without the hierarchy: the oracle the hierarchy is tested against.
-    pub fn intersect_brute_force(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
-        let mut nearest: Option<(usize, TriangleHit)> = None;
-        let mut t_max = t_max;
-        for t in 0..self.mesh.triangle_count() {
-            if let Some(hit) = self.triangle(t).intersect_watertight(ray, t_min, t_max) {
-                t_max = hit.t;
-                nearest = Some((t, hit));
-            }
-        }
-        nearest.map(|(t, hit)| self.hit_record(ray, t, hit))
-    }
-
     /// The hit record for triangle `t`: interpolated normal and (u, v) where the mesh has them.
     fn hit_record(&self, ray: &Ray, t: usize, hit: TriangleHit) -> Hit {
+        self.interpolate(
+            t,
+            Hit {
+                t: hit.t,
+                point: ray.at(hit.t),
+                normal: self.mesh.face_normal(t).unwrap_or(Vec3::ZERO),
+                uv: Vec2::new(hit.barycentric.y, hit.barycentric.z),
+            },
+        )
+    }
+
+    /// `hit` on triangle `t` (with the face normal and `uv = (b1, b2)`) given the mesh's vertex normals and (u, v), where it has them.
+    fn interpolate(&self, t: usize, hit: Hit) -> Hit {
         let [i0, i1, i2] = self.mesh.triangles[t].map(|i| i as usize);
-        let b = hit.barycentric;
-        let face = self.mesh.face_normal(t).unwrap_or(Vec3::ZERO);
+        let b = Vec3::new(1.0 - hit.uv.x - hit.uv.y, hit.uv.x, hit.uv.y);
         let normal = match &self.mesh.normals {
             Some(n) => (b.x * n[i0] + b.y * n[i1] + b.z * n[i2])
                 .try_normalize()
-                .unwrap_or(face),
-            None => face,
+                .unwrap_or(hit.normal),
+            None => hit.normal,
         };
         let uv = match &self.mesh.uvs {
             Some(uv) => b.x * uv[i0] + b.y * uv[i1] + b.z * uv[i2],
-            None => Vec2::new(b.y, b.z),
+            None => hit.uv,
         };
-        Hit {
-            t: hit.t,
-            point: ray.at(hit.t),
-            normal,
-            uv,
-        }
+        Hit { normal, uv, ..hit }
     }
-}
-
-/// Fills node `index` with the triangles `order[first..]` (all of `order`'s slice), recursively.
-fn build(
-    nodes: &mut Vec<Node>,
-    index: usize,
-    order: &mut [u32],
-    first: u32,
-    bounds: &[Aabb],
-    centroids: &[Vec3],
-) {
-    let node_bounds = order
-        .iter()
-        .fold(Aabb::EMPTY, |b, &t| b.union(bounds[t as usize]));
-    nodes[index].bounds = node_bounds;
-    if order.len() <= MAX_LEAF_TRIANGLES {
-        nodes[index].first = first;
-        nodes[index].count = order.len() as u32;
-        return;
-    }
-    let spread = order
-        .iter()
-        .fold(Aabb::EMPTY, |b, &t| b.grow(centroids[t as usize]))
-        .extent();
-    let axis = if spread.x >= spread.y && spread.x >= spread.z {
-        0
-    } else if spread.y >= spread.z {
-        1
-    } else {
-        2
-    };
-    let mid = order.len() / 2;
-    order.select_nth_unstable_by(mid, |&a, &b| {
-        centroids[a as usize][axis].total_cmp(&centroids[b as usize][axis])
-    });
-    let left = nodes.len();
-    nodes[index].first = left as u32;
-    nodes[index].count = 0;
-    let empty = Node {
-        bounds: Aabb::EMPTY,
-        first: 0,
-        count: 0,
-    };
-    nodes.push(empty);
-    nodes.push(empty);
-    let (low, high) = order.split_at_mut(mid);
-    build(nodes, left, low, first, bounds, centroids);
-    build(nodes, left + 1, high, first + mid as u32, bounds, centroids);
 }
 
 impl Intersect for TriangleMesh {
-    /// The nearest hit, through the hierarchy: nearer child first, subtrees beyond the nearest hit skipped.
+    /// The nearest hit, testing every triangle (in a scene, the scene's structure finds it instead).
     fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
-        let inv = ray.direction.recip();
+        let watertight = WatertightRay::new(ray);
         let mut t_max = t_max;
         let mut nearest: Option<(usize, TriangleHit)> = None;
-        self.nodes[0]
-            .bounds
-            .slab_test(ray.origin, inv, t_min, t_max)?;
-        let mut stack = [0u32; 64];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let node = self.nodes[stack[top] as usize];
-            if node.count > 0 {
-                let run = node.first as usize..(node.first + node.count) as usize;
-                for &t in &self.order[run] {
-                    let t = t as usize;
-                    if let Some(hit) = self.triangle(t).intersect_watertight(ray, t_min, t_max) {
-                        t_max = hit.t;
-                        nearest = Some((t, hit));
-                    }
-                }
-                continue;
-            }
-            let (a, b) = (node.first, node.first + 1);
-            let hit_a = self.nodes[a as usize]
-                .bounds
-                .slab_test(ray.origin, inv, t_min, t_max);
-            let hit_b = self.nodes[b as usize]
-                .bounds
-                .slab_test(ray.origin, inv, t_min, t_max);
-            // Push the farther child first, so the nearer one is popped first.
-            match (hit_a, hit_b) {
-                (Some(ta), Some(tb)) => {
-                    let (near, far) = if ta <= tb { (a, b) } else { (b, a) };
-                    stack[top] = far;
-                    stack[top + 1] = near;
-                    top += 2;
-                }
-                (Some(_), None) => {
-                    stack[top] = a;
-                    top += 1;
-                }
-                (None, Some(_)) => {
-                    stack[top] = b;
-                    top += 1;
-                }
-                (None, None) => {}
+        for t in 0..self.mesh.triangle_count() {
+            if let Some(hit) = watertight.intersect(&self.triangle(t), t_min, t_max) {
+                t_max = hit.t;
+                nearest = Some((t, hit));
             }
         }
         nearest.map(|(t, hit)| self.hit_record(ray, t, hit))
@@ -235,9 +112,85 @@ impl Intersect for TriangleMesh {
 }
 
 impl Bounded for TriangleMesh {
-    /// The root box of the hierarchy ([`Aabb::EMPTY`] for a mesh without triangles).
+    /// The box of all the triangles ([`Aabb::EMPTY`] for a mesh without triangles).
     fn bounds(&self) -> Aabb {
-        self.nodes[0].bounds
+        self.bounds
+    }
+}
+
+impl Shape for TriangleMesh {
+    /// Every triangle, in the mesh's order.
+    fn primitives(&self) -> ShapePrimitives {
+        ShapePrimitives::Bounded(
+            (0..self.mesh.triangle_count())
+                .map(|t| ScenePrimitive::Triangle(self.triangle(t)))
+                .collect(),
+        )
+    }
+
+    /// The vertex normals and (u, v) interpolated at the hit, where the mesh has them.
+    fn hit_record(&self, part: u32, hit: Hit) -> Hit {
+        self.interpolate(part as usize, hit)
+    }
+}
+
+/// Cuts bicubic Bezier patches into triangles as POV-Ray's `bicubic_patch { type 1 u_steps a v_steps b }` does.
+///
+/// Each patch is cut at uniform parameters into `2^u_steps × 2^v_steps`
+/// sub-patches, `u_i = i/2^u_steps` and `v_j = j/2^v_steps`; each sub-patch
+/// becomes the triangles (u0v0, u0v1, u1v1) and (u0v0, u1v1, u1v0). The
+/// vertices are the surface's points `S(u, v)` and carry its exact normals
+/// ([`BezierPatch::normal`]), which a hit interpolates, and `(u, v)`. As in
+/// [`shading::teapot::tessellate`] (which this is for `u_steps = v_steps`),
+/// each patch has its own grid of `(2^u_steps + 1)·(2^v_steps + 1)`
+/// vertices, and the zero-area triangles where a patch's edge collapses to a
+/// point are kept.
+///
+/// ```
+/// use raytrace::mesh::tessellate_patches;
+/// let patches = shading::teapot::teapot_patches();
+/// let mesh = tessellate_patches(&patches, 2, 3); // 4 × 8 sub-patches per patch
+/// assert_eq!(mesh.triangle_count(), 32 * 2 * 4 * 8);
+/// assert_eq!(mesh.vertex_count(), 32 * 5 * 9);
+/// ```
+pub fn tessellate_patches(patches: &[BezierPatch], u_steps: u32, v_steps: u32) -> Mesh {
+    let (nu, nv) = (1u32 << u_steps, 1u32 << v_steps);
+    let (side_u, side_v) = (nu + 1, nv + 1);
+    let per_patch = (side_u * side_v) as usize;
+    let mut positions = Vec::with_capacity(per_patch * patches.len());
+    let mut normals = Vec::with_capacity(per_patch * patches.len());
+    let mut uvs = Vec::with_capacity(per_patch * patches.len());
+    let mut triangles = Vec::with_capacity(2 * (nu * nv) as usize * patches.len());
+    for (k, patch) in patches.iter().enumerate() {
+        let base = (k * per_patch) as u32;
+        for i in 0..side_u {
+            for j in 0..side_v {
+                let u = f64::from(i) / f64::from(nu);
+                let v = f64::from(j) / f64::from(nv);
+                positions.push(patch.point(u, v).as_vec3());
+                normals.push(patch.normal(u, v).unwrap_or(DVec3::ZERO).as_vec3());
+                uvs.push(Vec2::new(u as f32, v as f32));
+            }
+        }
+        let index = |i: u32, j: u32| base + i * side_v + j;
+        for i in 0..nu {
+            for j in 0..nv {
+                let (u0v0, u1v0, u1v1, u0v1) = (
+                    index(i, j),
+                    index(i + 1, j),
+                    index(i + 1, j + 1),
+                    index(i, j + 1),
+                );
+                triangles.push([u0v0, u0v1, u1v1]);
+                triangles.push([u0v0, u1v1, u1v0]);
+            }
+        }
+    }
+    Mesh {
+        positions,
+        normals: Some(normals),
+        uvs: Some(uvs),
+        triangles,
     }
 }
 
@@ -251,18 +204,43 @@ mod tests {
         let ray = Ray::new(Vec3::ZERO, Vec3::X);
         assert_eq!(empty.intersect(&ray, 0.0, f32::INFINITY), None);
         assert!(empty.bounds().is_empty());
+        assert_eq!(empty.primitives(), ShapePrimitives::Bounded(Vec::new()));
     }
 
     #[test]
-    fn every_triangle_sits_in_exactly_one_leaf() {
-        let mesh = TriangleMesh::new(shading::sphere::icosphere(3));
-        let mut seen = mesh.order.clone();
-        seen.sort_unstable();
-        assert_eq!(
-            seen,
-            (0..mesh.mesh.triangle_count() as u32).collect::<Vec<_>>()
+    fn equal_steps_in_u_and_v_are_shadings_n_by_n_tessellation() {
+        let patches = shading::teapot::teapot_patches();
+        for steps in [0, 1, 4] {
+            assert_eq!(
+                tessellate_patches(&patches, steps, steps),
+                shading::teapot::tessellate(&patches, 1 << steps)
+            );
+        }
+    }
+
+    #[test]
+    fn each_sub_patch_is_cut_along_its_u0v0_u1v1_diagonal() {
+        let patches = shading::teapot::teapot_patches();
+        let mesh = tessellate_patches(&patches[..1], 1, 2);
+        // 3 × 5 vertices, (u, v) = (i/2, j/4); the first sub-patch's two triangles.
+        let uv = mesh.uvs.as_ref().unwrap();
+        let corners = |t: usize| mesh.triangles[t].map(|i| uv[i as usize]);
+        let (u0v0, u0v1, u1v1, u1v0) = (
+            Vec2::new(0.0, 0.0),
+            Vec2::new(0.0, 0.25),
+            Vec2::new(0.5, 0.25),
+            Vec2::new(0.5, 0.0),
         );
-        let in_leaves: u32 = mesh.nodes.iter().map(|n| n.count).sum();
-        assert_eq!(in_leaves as usize, mesh.mesh.triangle_count());
+        assert_eq!(corners(0), [u0v0, u0v1, u1v1]);
+        assert_eq!(corners(1), [u0v0, u1v1, u1v0]);
+        assert_eq!(mesh.triangle_count(), 2 * 2 * 4);
+        // The vertices are on the surface, with its exact normal.
+        let p = patches[0];
+        let last = mesh.positions.len() - 1;
+        assert_eq!(mesh.positions[last], p.point(1.0, 1.0).as_vec3());
+        assert_eq!(
+            mesh.normals.as_ref().unwrap()[last],
+            p.normal(1.0, 1.0).unwrap().as_vec3()
+        );
     }
 }

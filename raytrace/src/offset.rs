@@ -7,15 +7,18 @@
 //! every other point: the surface shadows itself in a speckle pattern,
 //! *shadow acne* (`tests/acne.rs` measures it). Two remedies:
 //!
-//! - **A fixed epsilon along t**: ignore hits closer than
-//!   [`SHADOW_EPSILON`] (the scene files carry their own such constants,
-//!   `ray_epsilon` = 10⁻⁴ and `shadow_epsilon` = 10⁻³ in `spheres.json`,
-//!   which the tracer uses so as to match POV-Ray). Simple, and enough for a scene of size about 1 near
-//!   the origin. But the rounding error of a coordinate grows with its
-//!   magnitude (one ulp of 10⁴ in `f32` is 2⁻¹⁰ ≈ 10⁻³), so for geometry far
-//!   from the origin a fixed epsilon is too small, and the acne returns; and
-//!   an epsilon big enough for that lets rays pass through thin objects
-//!   and detaches shadows from their casters near the origin.
+//! - **A fixed epsilon along t**: ignore hits closer than [`RAY_EPSILON`]
+//!   (primary, reflected and transmitted rays) or [`SHADOW_EPSILON`] (shadow
+//!   rays, at both ends of the segment to the light). These are POV-Ray's
+//!   values and those of `spheres.json` (`ray_epsilon`, `shadow_epsilon`),
+//!   the defaults of [`TraceSettings`](crate::tracer::TraceSettings), and
+//!   the one place the workspace keeps them; a scene file may set its own.
+//!   Simple, and enough for a scene of size about 1 near the origin. But the
+//!   rounding error of a coordinate grows with its magnitude (one ulp of 10⁴
+//!   in `f32` is 2⁻¹⁰ ≈ 10⁻³), so for geometry far from the origin a fixed
+//!   epsilon is too small, and the acne returns; and an epsilon big enough
+//!   for that lets rays pass through thin objects and detaches shadows from
+//!   their casters near the origin.
 //! - **An offset scaled to the point's floating-point magnitude**:
 //!   [`offset_ray_origin`] moves the ray's origin off the surface along the
 //!   normal by a fixed number of ulps of each coordinate (Wächter and
@@ -27,17 +30,26 @@
 use crate::ray::Ray;
 use glam::Vec3;
 
-/// The fixed distance along a secondary ray within which its hits are ignored, `10⁻⁴`.
+/// The fixed distance along a primary, reflected or transmitted ray within which its hits are ignored, `10⁻⁴`.
 ///
-/// Hits at `t ≤ SHADOW_EPSILON` are taken to be the surface the ray leaves
-/// (its own rounding error), so its shadow ray passes `t_min =
-/// SHADOW_EPSILON`. It must be larger than the hit point's error (about
-/// `10⁻⁷·|P|` for points at distance `|P|` from the origin, times a small
-/// factor for grazing rays) and smaller than the smallest gap the scene
-/// wants to shadow. `10⁻⁴` suits scenes of size 1-10 around the origin; at
-/// coordinates of 10⁴ the error is 10⁻³ and this epsilon fails
-/// (`tests/acne.rs`). The scene files carry their own (`ray_epsilon`,
-/// `shadow_epsilon`).
+/// Hits at `t ≤ RAY_EPSILON` are taken to be the surface a secondary ray
+/// leaves (its own rounding error). It must be larger than the hit point's
+/// error (about `10⁻⁷·|P|` for points at distance `|P|` from the origin,
+/// times a small factor for grazing rays) and smaller than the thinnest
+/// thing the scene wants hit (a glass sphere's wall seen edge on). POV-Ray's
+/// value, and `spheres.json`'s `ray_epsilon`.
+#[doc(alias = "epsilon")]
+pub const RAY_EPSILON: f32 = 1e-4;
+
+/// The fixed distance at both ends of a shadow ray's segment within which blockers are ignored, `10⁻³`.
+///
+/// A shadow ray from `P` towards a light at distance `d` counts blockers
+/// at `SHADOW_EPSILON < t < d − SHADOW_EPSILON`: the lower end keeps the
+/// shaded surface from shadowing itself (shadow acne), the upper one keeps
+/// a light placed on a surface from being blocked by it. `10⁻³` suits scenes
+/// of size 1-10 around the origin; at coordinates of 10⁴ the hit point's
+/// error is about 10⁻³ and it fails (`tests/acne.rs`). POV-Ray's value, and
+/// `spheres.json`'s `shadow_epsilon`.
 ///
 /// ```
 /// use raytrace::{offset::SHADOW_EPSILON, sphere::Sphere, Intersect, Ray};
@@ -51,7 +63,7 @@ use glam::Vec3;
 /// ```
 #[doc(alias = "epsilon")]
 #[doc(alias = "shadow acne")]
-pub const SHADOW_EPSILON: f32 = 1e-4;
+pub const SHADOW_EPSILON: f32 = 1e-3;
 
 /// Below this magnitude a coordinate is offset by a fixed distance instead of by ulps, `1/32` (RTG ch. 6).
 ///

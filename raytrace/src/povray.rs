@@ -20,7 +20,9 @@
 //! | ks | `reflection { ks }` | constant: no `fresnel`, no `metallic`, `conserve_energy` off |
 //! | kt, eta | `pigment { rgbt <C, kt> }`, `interior { ior eta }` | the transmitted ray weighted by `transmit` = kt, not filtered by C |
 //! | checker | `pigment { checker rgb a, rgb b }` | POV-Ray's checker is the unit-cube checker of the conventions, first colour on the even cells |
-//! | a mesh, Bezier patches | `mesh2` with `normal_vectors` | the triangles and vertex normals this crate traces, written out |
+//! | a mesh, Bezier patches | `mesh2` with `normal_vectors` | the triangles and vertex normals this crate traces, written out; Bezier patches cut by the object's `tessellation` ([`crate::mesh::tessellate_patches`], the triangles of POV-Ray's own `bicubic_patch { type 1 u_steps a v_steps b }`) |
+//! | a sphereflake | `union` of its `sphere`s | one texture for all; POV-Ray splits the union into its own bounding hierarchy |
+//! | `render.accelerator` | none | POV-Ray has its own (a bounding volume hierarchy); every structure of ours gives the same image |
 //!
 //! Two places where POV-Ray's model is not the chapter's, and how the export
 //! makes them agree:
@@ -42,7 +44,7 @@
 //!   `no_reflection` one from every ray that has been reflected).
 
 use crate::camera::ViewingTransform;
-use crate::scene::{LightSpec, ObjectSpec, SceneConfig, SceneError, SceneFile, TextureSpec};
+use crate::scene::{LightSpec, ObjectSpec, SceneError, SceneFile, TextureSpec};
 use glam::{DVec3, Mat3, Mat4, Vec3};
 use lighting::output::LinearImage;
 use shading::camera::Camera;
@@ -294,14 +296,38 @@ pub fn to_pov_with(scene: &SceneFile, base: &Path, form: CameraForm) -> Result<S
             ObjectSpec::BezierPatches {
                 file,
                 transform_to_world,
+                tessellation,
                 ..
             } => {
-                let n = SceneConfig::default().bezier_tessellation;
-                let mesh = shading::Mesh::load_bpt(base.join(file), n)
+                let steps = tessellation.unwrap_or_default();
+                let patches = shading::teapot::load_bpt(base.join(file))
                     .map_err(|e| error(format!("objects[{k}].file"), e.to_string()))?;
+                let mesh = crate::mesh::tessellate_patches(&patches, steps.u_steps, steps.v_steps);
                 // shading's loader turns the file y up; the scene's transform expects the file's z up.
                 let y_up_to_file = Mat4::from_mat3(Mat3::from_cols(Vec3::X, Vec3::Z, Vec3::NEG_Y));
                 mesh2(mesh.transform(transform_to_world.matrix() * y_up_to_file))
+            }
+            ObjectSpec::Sphereflake {
+                center,
+                radius,
+                levels,
+                ..
+            } => {
+                let spheres = crate::sphereflake::sphereflake(
+                    Vec3::from_array(*center),
+                    *radius,
+                    (*levels).min(crate::sphereflake::MAX_LEVELS),
+                );
+                let mut union = String::from("union {");
+                for sphere in spheres {
+                    let _ = write!(
+                        union,
+                        "\n  sphere {{ {}, {} }}",
+                        v3(sphere.center.to_array()),
+                        sphere.radius
+                    );
+                }
+                union
             }
         };
         let _ = writeln!(
@@ -437,11 +463,75 @@ pub fn render_with_povray(
             messages: tail.into_iter().rev().collect::<Vec<_>>().join("\n"),
         });
     }
-    let png = image::open(&output).map_err(|e| PovrayError::Image(e.to_string()))?;
+    read_linear_png(&output).map_err(PovrayError::Image)
+}
+
+/// Reads a PNG as linear values in `[0, 1]`: a 16-bit linear PNG (POV-Ray's with `+FN16
+/// File_Gamma=1.0`, ours with `--linear`) as it is, each sample divided by 65535.
+pub fn read_linear_png(path: &Path) -> Result<LinearImage, String> {
+    let png = image::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let rgb16 = png.to_rgb16();
     Ok(LinearImage::from_fn(
         rgb16.width(),
         rgb16.height(),
         |x, y| image::Rgb(rgb16.get_pixel(x, y).0.map(|c| f32::from(c) / 65535.0)),
     ))
+}
+
+/// How far apart two linear images are: the judge's two numbers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImageComparison {
+    /// `10·log10(1 / MSE)` over every channel of every pixel, values clamped to `[0, 1]`
+    /// (infinite for identical images).
+    pub psnr_db: f64,
+    /// Pixels more than 1/255 apart in some channel.
+    pub far_apart: usize,
+    /// All pixels.
+    pub pixels: usize,
+}
+
+impl ImageComparison {
+    /// `far_apart / pixels`.
+    pub fn far_apart_share(&self) -> f64 {
+        self.far_apart as f64 / self.pixels as f64
+    }
+}
+
+/// Compares two linear images of the same size (ours against POV-Ray's): PSNR and the pixels more than 1/255 apart.
+///
+/// Returns `None` if the sizes differ.
+///
+/// ```
+/// use raytrace::povray::compare;
+/// use lighting::output::LinearImage;
+/// let a = LinearImage::from_pixel(2, 1, image::Rgb([0.5; 3]));
+/// let mut b = a.clone();
+/// b.put_pixel(0, 0, image::Rgb([0.6, 0.5, 0.5]));
+/// let c = compare(&a, &b).unwrap();
+/// assert_eq!(c.far_apart, 1);
+/// assert!((c.psnr_db - 27.78).abs() < 0.01); // MSE = 0.01 / 6
+/// ```
+#[doc(alias = "PSNR")]
+pub fn compare(a: &LinearImage, b: &LinearImage) -> Option<ImageComparison> {
+    if a.dimensions() != b.dimensions() {
+        return None;
+    }
+    let (mut squared, mut far_apart) = (0.0f64, 0);
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let mut worst = 0.0f64;
+        for c in 0..3 {
+            let d = f64::from(p.0[c].clamp(0.0, 1.0)) - f64::from(q.0[c].clamp(0.0, 1.0));
+            squared += d * d;
+            worst = worst.max(d.abs());
+        }
+        if worst > 1.0 / 255.0 {
+            far_apart += 1;
+        }
+    }
+    let pixels = (a.width() * a.height()) as usize;
+    Some(ImageComparison {
+        psnr_db: 10.0 * (3.0 * pixels as f64 / squared).log10(),
+        far_apart,
+        pixels,
+    })
 }

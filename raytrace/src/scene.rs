@@ -15,14 +15,25 @@
 //!   unknown field `radus``), and so is a missing key, an unknown material
 //!   name, a number that is not finite, or a value out of range (a negative
 //!   radius, a zero normal, a field of view of 180°);
-//! - `description`, `conventions` and any key ending in `_note` or
-//!   `definition` are documentation, allowed anywhere and ignored;
+//! - `description`, `conventions`, `meaning`, `surface` and any key ending
+//!   in `_note` or `definition` are documentation, allowed at any level
+//!   and ignored ([`is_documentation`]);
 //! - every error names the file and the field, as `file: field: problem`
 //!   (a JSON syntax error names the line and column instead).
 //!
-//! Two small extensions beyond the README, both optional: a light of type
-//! `"area"` (`corner, edge_u, edge_v, samples_u, samples_v, intensity`, see
-//! [`AreaLight`]) and a `translation` beside `transform_to_world.matrix_rows`.
+//! Bezier patches are cut into triangles by their `tessellation: { u_steps,
+//! v_steps }` as POV-Ray's `bicubic_patch { type 1 u_steps a v_steps b }`
+//! does ([`crate::mesh::tessellate_patches`]; 4 and 4 when absent).
+//!
+//! Extensions beyond the README, all optional (this crate's scene files use
+//! them; the table below is the README's table completed with them):
+//!
+//! | field | meaning |
+//! |---|---|
+//! | `render.accelerator` | the acceleration structure the tracer finds its hits with (section 5.3.5): `brute_force`, `bvh_median`, `bvh_sah` (the default), `kdop3`, `kdop7`, `kdop13`, `grid`, `kdtree` or `octree` ([`AcceleratorKind`]); every one gives the same image |
+//! | `lights`: `{ "type": "area", corner, edge_u, edge_v, samples_u, samples_v, intensity }` | a rectangle of `samples_u × samples_v` point lights ([`AreaLight`]) |
+//! | `objects`: `{ "type": "sphereflake", center, radius, levels, material }` | Haines' sphereflake of `levels` levels below its root sphere ([`crate::sphereflake`]; `levels` ≤ 6) |
+//! | `transform_to_world.translation` | a translation after `matrix_rows` |
 //!
 //! `transform_to_world` maps the *file's* coordinates to the world:
 //! `world = M·p + translation`, with `M` given by its rows. For a `.bpt` file
@@ -30,13 +41,16 @@
 //! the reader undoes that first), so `matrix_rows: [[1,0,0],[0,0,1],[0,-1,0]]`
 //! stands a z-up teapot upright in the y-up world.
 
+use crate::accel::AcceleratorKind;
 use crate::camera::ViewingTransform;
 use crate::checker::Checker;
+use crate::objects::Objects;
 use crate::plane::Plane;
 use crate::ray_tree::RayNode;
 use crate::render::{RenderConfig, Rendered, render};
 use crate::sampling::Sampler;
 use crate::sphere::Sphere;
+use crate::sphereflake::Sphereflake;
 use crate::tracer::{AreaLight, HitHook, Object, TraceSettings, Tracer, World};
 use glam::{Mat3, Mat4, Vec3};
 use lighting::{Color, Light, Material};
@@ -147,7 +161,33 @@ pub struct RenderSpec {
     pub shadow_epsilon: f32,
     /// `"none"` or `"ss3"`.
     pub supersampling: Supersampling,
+    /// The acceleration structure (an extension of the README; [`AcceleratorKind::default`] if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accelerator: Option<AcceleratorKind>,
 }
+
+/// A Bezier patch object's `tessellation`: each patch cut into `2^u_steps × 2^v_steps` sub-patches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TessellationSpec {
+    /// POV-Ray's `u_steps`: `2^u_steps` sub-patches along u.
+    pub u_steps: u32,
+    /// POV-Ray's `v_steps`: `2^v_steps` sub-patches along v.
+    pub v_steps: u32,
+}
+
+impl Default for TessellationSpec {
+    /// 4 and 4 (16 × 16 sub-patches, 512 triangles per patch): the README's value when the field is absent.
+    fn default() -> Self {
+        TessellationSpec {
+            u_steps: 4,
+            v_steps: 4,
+        }
+    }
+}
+
+/// The most `u_steps` or `v_steps` a scene may ask for, `8` (256 sub-patches a side: 4 million triangles for the teapot).
+pub const MAX_TESSELLATION_STEPS: u32 = 8;
 
 /// One entry of `lights`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -299,6 +339,20 @@ pub enum ObjectSpec {
         file: PathBuf,
         /// From the file's (z-up) coordinates to the world.
         transform_to_world: TransformSpec,
+        /// How finely each patch is cut; [`TessellationSpec::default`] if absent.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tessellation: Option<TessellationSpec>,
+        /// A key of `materials`.
+        material: String,
+    },
+    /// Haines' sphereflake ([`crate::sphereflake`]; an extension of the README).
+    Sphereflake {
+        /// The root sphere's centre.
+        center: [f32; 3],
+        /// The root sphere's radius, > 0.
+        radius: f32,
+        /// Levels of children below the root, at most [`crate::sphereflake::MAX_LEVELS`].
+        levels: u32,
         /// A key of `materials`.
         material: String,
     },
@@ -311,7 +365,8 @@ impl ObjectSpec {
             ObjectSpec::Plane { material, .. }
             | ObjectSpec::Sphere { material, .. }
             | ObjectSpec::Mesh { material, .. }
-            | ObjectSpec::BezierPatches { material, .. } => material,
+            | ObjectSpec::BezierPatches { material, .. }
+            | ObjectSpec::Sphereflake { material, .. } => material,
         }
     }
 }
@@ -341,16 +396,19 @@ pub struct SceneFile {
     pub objects: Vec<ObjectSpec>,
 }
 
-/// Whether `key` is documentation: `description`, `conventions`, `…_note` or `…definition`.
+/// Whether `key` is documentation: `description`, `conventions`, `meaning`, `surface`, `…_note` or `…definition`.
+///
+/// The scene README's rule: at any level of the file, such keys are read
+/// past (`strip_documentation` removes them before the fields are checked).
 ///
 /// ```
 /// use raytrace::scene::is_documentation;
 /// assert!(is_documentation("precision_note") && is_documentation("definition"));
-/// assert!(!is_documentation("radius"));
+/// assert!(is_documentation("meaning") && is_documentation("surface"));
+/// assert!(!is_documentation("radius") && !is_documentation("surfaces"));
 /// ```
 pub fn is_documentation(key: &str) -> bool {
-    key == "description"
-        || key == "conventions"
+    matches!(key, "description" | "conventions" | "meaning" | "surface")
         || key.ends_with("_note")
         || key.ends_with("definition")
 }
@@ -371,20 +429,11 @@ fn strip_documentation(value: &mut Value, keys_are_names: bool) {
     }
 }
 
-/// The knobs of reading a scene that the file does not set.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The knobs of reading a scene that override the file (`render --accelerator`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SceneConfig {
-    /// Quads per side of each Bezier patch when it is tessellated (`2n²` triangles per patch).
-    pub bezier_tessellation: u32,
-}
-
-impl Default for SceneConfig {
-    /// 16 × 16 quads per patch: 16,384 triangles for the teapot.
-    fn default() -> Self {
-        SceneConfig {
-            bezier_tessellation: 16,
-        }
-    }
+    /// The acceleration structure, in place of the file's `render.accelerator` (`None`: the file's, or the default).
+    pub accelerator: Option<AcceleratorKind>,
 }
 
 /// A scene ready to render: the image size, the camera, the sampler and the tracer.
@@ -672,13 +721,50 @@ impl SceneFile {
                 ObjectSpec::BezierPatches {
                     file,
                     transform_to_world,
+                    tessellation,
                     ..
                 } => {
-                    let mesh = shading::Mesh::load_bpt(base.join(file), config.bezier_tessellation)
+                    let TessellationSpec { u_steps, v_steps } = tessellation.unwrap_or_default();
+                    for (f, steps) in [("u_steps", u_steps), ("v_steps", v_steps)] {
+                        if steps > MAX_TESSELLATION_STEPS {
+                            return Err(error(
+                                name,
+                                field(&format!("tessellation.{f}")),
+                                format!("must be at most {MAX_TESSELLATION_STEPS}, got {steps}"),
+                            ));
+                        }
+                    }
+                    let patches = shading::teapot::load_bpt(base.join(file))
                         .map_err(|e| error(name, field("file"), e.to_string()))?;
+                    let mesh = crate::mesh::tessellate_patches(&patches, u_steps, v_steps);
                     let to_world =
                         check.transform(&field("transform_to_world"), transform_to_world)?;
                     mesh_object(mesh.transform(to_world * bpt_y_up_to_file()), material)
+                }
+                ObjectSpec::Sphereflake {
+                    center,
+                    radius,
+                    levels,
+                    ..
+                } => {
+                    let center = check.vec3(&field("center"), *center)?;
+                    let radius =
+                        check.range(&field("radius"), *radius, 0.0, f32::INFINITY, false)?;
+                    if *levels > crate::sphereflake::MAX_LEVELS {
+                        return Err(error(
+                            name,
+                            field("levels"),
+                            format!(
+                                "must be at most {}, got {levels}",
+                                crate::sphereflake::MAX_LEVELS
+                            ),
+                        ));
+                    }
+                    Object {
+                        shape: Box::new(Sphereflake::new(center, radius, *levels)),
+                        material,
+                        hook: None,
+                    }
                 }
             };
             objects.push(object);
@@ -692,7 +778,10 @@ impl SceneFile {
             sampler: r.supersampling.sampler(),
             tracer: Tracer {
                 world: World {
-                    objects,
+                    objects: Objects::with_accelerator(
+                        objects,
+                        config.accelerator.or(r.accelerator).unwrap_or_default(),
+                    ),
                     lights,
                     ambient_light: check.color("ambient_light", self.ambient_light)?,
                     background: check.color("background", self.background)?,

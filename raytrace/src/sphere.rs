@@ -30,7 +30,8 @@
 //!
 //! The sphere's (u, v) are longitude and latitude (see [`Sphere::uv`]).
 
-use crate::aabb::{Aabb, Bounded};
+use crate::aabb::{Aabb, Bounded, gamma};
+use crate::accel::{PreparedRay, Primitive, Slab, project};
 use crate::hit::{Hit, Intersect};
 use crate::ray::Ray;
 use glam::{Vec2, Vec3};
@@ -261,6 +262,39 @@ impl Bounded for Sphere {
             self.center - Vec3::splat(self.radius),
             self.center + Vec3::splat(self.radius),
         )
+    }
+}
+
+impl Primitive for Sphere {
+    /// The nearer root of the precise [`Sphere::roots`] in `(t_min, t_max)`.
+    #[inline(always)]
+    fn intersect_t(&self, ray: &PreparedRay, t_min: f32, t_max: f32) -> Option<f32> {
+        self.roots(&ray.ray)?.first_in(t_min, t_max)
+    }
+
+    /// Arvo's test: the squared distance from the centre to the box is at most `r²`.
+    ///
+    /// ```
+    /// use raytrace::{accel::Primitive, sphere::Sphere};
+    /// use glam::Vec3;
+    /// let s = Sphere::new(Vec3::ZERO, 1.0);
+    /// assert!(s.overlaps_box(Vec3::new(1.4, 0.0, 0.0), Vec3::splat(0.5))); // a face 0.9 away
+    /// // The box's corner nearest the centre is (0.6, 0.6, 0.6), 1.04 away: its box overlaps, the sphere does not.
+    /// assert!(!s.overlaps_box(Vec3::splat(1.1), Vec3::splat(0.5)));
+    /// ```
+    fn overlaps_box(&self, centre: Vec3, half: Vec3) -> bool {
+        let outside = ((self.center - centre).abs() - half).max(Vec3::ZERO);
+        outside.length_squared() <= self.radius * self.radius
+    }
+
+    /// `n·C ± r·|n|`, widened by the rounding of both.
+    fn slab(&self, n: Vec3) -> Slab {
+        let (s, error) = project(n, self.center);
+        let reach = self.radius * n.length() * (1.0 + gamma(3));
+        Slab {
+            lo: s - error - reach,
+            hi: s + error + reach,
+        }
     }
 }
 

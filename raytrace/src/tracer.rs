@@ -25,7 +25,10 @@
 //! - Shadows (5.15-5.16): `f_i = 0` if *any* object — opaque or transparent,
 //!   the shaded one included — is hit by the segment from P towards light i
 //!   at `shadow_epsilon < t < |light_i − P| − shadow_epsilon`, else 1.
-//! - Reflection: `R = D − 2(D·N)N`, traced from P.
+//! - Reflection: the mirror direction of the chapter's Eq. (5.10),
+//!   `R = 2(N·L)N − L` ([`lighting::reflect`]), with `L = −D` pointing away
+//!   from the surface towards where the ray came from; that is `D − 2(D·N)N`,
+//!   traced from P.
 //! - Refraction: the outward normal's sign tells whether the ray enters the
 //!   solid (`D·N_out < 0`, relative index `r = 1/η`) or leaves it (`r = η`);
 //!   Snell's law by [`lighting::refract`]. On total internal reflection
@@ -39,11 +42,20 @@
 //! all of them is lit, one that sees none is in the umbra, and one that sees
 //! some is in the penumbra (Fig. 5.21).
 //!
+//! Every ray finds its hits through the scene's acceleration structure
+//! (section 5.3.5): the [`World`]'s [`Objects`] hold one [`Accelerator`]
+//! over all the spheres and triangles of the scene, with the unbounded
+//! planes beside it; a shadow ray stops at the first blocker it finds.
+//!
+//! [`Accelerator`]: crate::accel::Accelerator
+//!
 //! The tracer calls a per-hit hook ([`HitHook`]) where a surface's colour or
 //! normal can be computed at the hit point (the checker of the scene files,
 //! and the textures of section 5.4).
 
-use crate::hit::{Hit, Intersect};
+use crate::hit::Hit;
+use crate::objects::{Objects, Shape};
+use crate::offset::{RAY_EPSILON, SHADOW_EPSILON};
 use crate::ray::Ray;
 use crate::ray_tree::{RayHit, RayKind, RayNode};
 use glam::Vec3;
@@ -69,13 +81,13 @@ pub struct TraceSettings {
 }
 
 impl Default for TraceSettings {
-    /// The values of `spheres.json`: depth 8, THRESHOLD 0.004, epsilons 1e-4 and 1e-3.
+    /// The values of `spheres.json`: depth 8, THRESHOLD 0.004, epsilons [`RAY_EPSILON`] and [`SHADOW_EPSILON`].
     fn default() -> Self {
         TraceSettings {
             max_depth: 8,
             min_weight: 0.004,
-            ray_epsilon: 1e-4,
-            shadow_epsilon: 1e-3,
+            ray_epsilon: RAY_EPSILON,
+            shadow_epsilon: SHADOW_EPSILON,
         }
     }
 }
@@ -99,8 +111,8 @@ pub trait HitHook: Send + Sync {
 
 /// One thing in the scene: a shape, its material and an optional per-hit hook.
 pub struct Object {
-    /// The geometry.
-    pub shape: Box<dyn Intersect + Send + Sync>,
+    /// The geometry: a sphere, a plane, a triangle, a mesh, a sphereflake (anything that is a [`Shape`]).
+    pub shape: Box<dyn Shape>,
     /// Ka, Kd, Ks, n, ks (`k_r`), kt (`k_t`), η and the colour C.
     pub material: Material,
     /// Computes the colour (or normal) at a hit point, e.g. a checker texture.
@@ -167,10 +179,25 @@ impl AreaLight {
 }
 
 /// Everything the rays can meet: the objects, the lights, the ambient light and the background.
+///
+/// ```
+/// use raytrace::tracer::{Object, World};
+/// use raytrace::{sphere::Sphere, Ray};
+/// use glam::Vec3;
+/// let ball = Object { shape: Box::new(Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0)), material: Default::default(), hook: None };
+/// let world = World {
+///     objects: vec![ball].into(), // builds the acceleration structure (bvh_sah) over the objects
+///     lights: Vec::new(),
+///     ambient_light: Vec3::ONE,
+///     background: Vec3::ZERO,
+/// };
+/// assert_eq!(world.closest_hit(&Ray::new(Vec3::ZERO, -Vec3::Z), 1e-4, f32::INFINITY).unwrap().1, 0);
+/// ```
 #[derive(Debug, Default)]
 pub struct World {
-    /// The objects, in the scene file's order (a [`RayHit`] names them by index).
-    pub objects: Vec<Object>,
+    /// The objects, in the scene file's order (a [`RayHit`] names them by index), and the
+    /// acceleration structure over them: `vec![...].into()` or `Objects::with_accelerator(...)`.
+    pub objects: Objects,
     /// The point (and directional) lights; area lights already expanded.
     pub lights: Vec<Light>,
     /// I_a.
@@ -180,27 +207,14 @@ pub struct World {
 }
 
 impl World {
-    /// The nearest hit with `t_min < t < t_max` over all objects, and the index of the object hit.
+    /// The nearest hit with `t_min < t < t_max` over all objects, and the index of the object hit ([`Objects::closest_hit`]).
     pub fn closest_hit(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(Hit, usize)> {
-        let mut nearest = None;
-        let mut t_max = t_max;
-        for (index, object) in self.objects.iter().enumerate() {
-            if let Some(hit) = object.shape.intersect(ray, t_min, t_max) {
-                t_max = hit.t;
-                nearest = Some((hit, index));
-            }
-        }
-        nearest
+        self.objects.closest_hit(ray, t_min, t_max)
     }
 
-    /// Any hit with `t_min < t < t_max` (not necessarily the nearest): what a shadow ray asks.
-    pub fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(Hit, usize)> {
-        self.objects.iter().enumerate().find_map(|(index, object)| {
-            object
-                .shape
-                .intersect(ray, t_min, t_max)
-                .map(|hit| (hit, index))
-        })
+    /// Whether anything is hit with `t_min < t < t_max`: what a shadow ray asks; it stops at the first blocker ([`Objects::any_hit`]).
+    pub fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        self.objects.any_hit(ray, t_min, t_max)
     }
 }
 
@@ -317,32 +331,36 @@ impl Tracer {
             &at,
             |light| {
                 let shadow_ray = Ray::new(p, light.to_light);
-                let blocker = self.world.any_hit(
-                    &shadow_ray,
-                    s.shadow_epsilon,
-                    light.distance - s.shadow_epsilon,
-                );
-                if RECORD {
-                    children.push(RayNode {
-                        kind: RayKind::Shadow,
-                        level: depth,
-                        weight,
-                        origin: p.to_array(),
-                        direction: light.to_light.to_array(),
-                        light: self
-                            .world
-                            .lights
-                            .iter()
-                            .position(|l| l.sample(p).as_ref() == Some(light)),
-                        hit: blocker.map(|(h, i)| ray_hit(&h, i, d)),
-                        color: if blocker.is_some() {
-                            [0.0; 3]
-                        } else {
-                            light.intensity.to_array()
-                        },
-                        children: Vec::new(),
-                    });
+                let (t_min, t_max) = (s.shadow_epsilon, light.distance - s.shadow_epsilon);
+                if !RECORD {
+                    // The render's question: is anything in the way? (Stops at the first blocker.)
+                    return if self.world.any_hit(&shadow_ray, t_min, t_max) {
+                        0.0
+                    } else {
+                        1.0
+                    };
                 }
+                // The ray tree records the nearest blocker.
+                let blocker = self.world.closest_hit(&shadow_ray, t_min, t_max);
+                children.push(RayNode {
+                    kind: RayKind::Shadow,
+                    level: depth,
+                    weight,
+                    origin: p.to_array(),
+                    direction: light.to_light.to_array(),
+                    light: self
+                        .world
+                        .lights
+                        .iter()
+                        .position(|l| l.sample(p).as_ref() == Some(light)),
+                    hit: blocker.map(|(h, i)| ray_hit(&h, i, d)),
+                    color: if blocker.is_some() {
+                        [0.0; 3]
+                    } else {
+                        light.intensity.to_array()
+                    },
+                    children: Vec::new(),
+                });
                 if blocker.is_some() { 0.0 } else { 1.0 }
             },
         );
@@ -356,8 +374,8 @@ impl Tracer {
             color
         };
         // ANCHOR: reflect_refract
-        // R = D − 2(D·N)N.
-        let mirror = d - 2.0 * d.dot(n) * n;
+        // R = 2(N·L)N − L, Eq. (5.10), with L = −D pointing back along the incoming ray.
+        let mirror = lighting::reflect(-d, n);
         let (mut k_r, mut reflected) = (material.k_r, Color::ZERO);
         let (mut k_t, mut transmitted) = (material.k_t, Color::ZERO);
         let mut total_internal_reflection = false;

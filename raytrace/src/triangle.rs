@@ -29,6 +29,8 @@
 //! the leaks of each.
 
 use crate::aabb::{Aabb, Bounded};
+use crate::accel::grid::triangle_overlaps_box;
+use crate::accel::{PreparedRay, Primitive, Slab, project};
 use crate::hit::{Hit, Intersect};
 use crate::ray::Ray;
 use glam::{DVec2, Vec2, Vec3};
@@ -202,54 +204,7 @@ impl Triangle {
     #[doc(alias = "Woop")]
     #[doc(alias = "watertight")]
     pub fn intersect_watertight(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<TriangleHit> {
-        let d = ray.direction;
-        let abs = d.abs();
-        let kz = if abs.x > abs.y && abs.x > abs.z {
-            0
-        } else if abs.y > abs.z {
-            1
-        } else {
-            2
-        };
-        let mut kx = (kz + 1) % 3;
-        let mut ky = (kx + 1) % 3;
-        if d[kz] < 0.0 {
-            std::mem::swap(&mut kx, &mut ky);
-        }
-        let s_x = d[kx] / d[kz];
-        let s_y = d[ky] / d[kz];
-        let s_z = 1.0 / d[kz];
-
-        let [a, b, c] = self.vertices.map(|v| v - ray.origin);
-        let sheared = |v: Vec3| Vec2::new(v[kx] - s_x * v[kz], v[ky] - s_y * v[kz]);
-        let (a2, b2, c2) = (sheared(a), sheared(b), sheared(c));
-
-        let mut u = c2.x * b2.y - c2.y * b2.x;
-        let mut v = a2.x * c2.y - a2.y * c2.x;
-        let mut w = b2.x * a2.y - b2.y * a2.x;
-        if u == 0.0 || v == 0.0 || w == 0.0 {
-            let (a2, b2, c2) = (a2.as_dvec2(), b2.as_dvec2(), c2.as_dvec2());
-            let edge = |p: DVec2, q: DVec2| (p.x * q.y - p.y * q.x) as f32;
-            u = edge(c2, b2);
-            v = edge(a2, c2);
-            w = edge(b2, a2);
-        }
-        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
-            return None;
-        }
-        let det = u + v + w;
-        if det == 0.0 {
-            return None;
-        }
-        let t_scaled = u * (s_z * a[kz]) + v * (s_z * b[kz]) + w * (s_z * c[kz]);
-        let t = t_scaled / det;
-        if !(t > t_min && t < t_max) {
-            return None;
-        }
-        Some(TriangleHit {
-            t,
-            barycentric: Vec3::new(u, v, w) / det,
-        })
+        WatertightRay::new(ray).intersect(self, t_min, t_max)
     }
 
     /// The hit record of a [`TriangleHit`]: the face normal and `(u, v) = (b1, b2)`.
@@ -266,6 +221,101 @@ impl Triangle {
     }
 }
 
+/// The ray-dependent half of the watertight test (steps 1 and 2 of [`Triangle::intersect_watertight`]), computed once per ray.
+///
+/// The axis `kz` along which `D` is largest, the two others `kx, ky`
+/// (swapped if `D_kz < 0`), and the shear `S = (D_kx/D_kz, D_ky/D_kz, 1/D_kz)`
+/// depend on the ray only. A structure that tests one ray against many
+/// triangles computes them once (three divisions saved per triangle test);
+/// [`Triangle::intersect_watertight`] is this with a fresh `WatertightRay`,
+/// so both give the same answer, bit for bit.
+///
+/// ```
+/// use raytrace::triangle::{Triangle, WatertightRay};
+/// use raytrace::Ray;
+/// use glam::Vec3;
+/// let ray = Ray::new(Vec3::new(0.25, 0.25, 1.0), -Vec3::Z);
+/// let prepared = WatertightRay::new(&ray);
+/// let tri = Triangle::new(Vec3::ZERO, Vec3::X, Vec3::Y);
+/// assert_eq!(prepared.intersect(&tri, 0.0, 10.0), tri.intersect_watertight(&ray, 0.0, 10.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WatertightRay {
+    origin: Vec3,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    s_x: f32,
+    s_y: f32,
+    s_z: f32,
+}
+
+impl WatertightRay {
+    /// Steps 1 and 2's per-ray numbers for `ray`.
+    pub fn new(ray: &Ray) -> WatertightRay {
+        let d = ray.direction;
+        let abs = d.abs();
+        let kz = if abs.x > abs.y && abs.x > abs.z {
+            0
+        } else if abs.y > abs.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        WatertightRay {
+            origin: ray.origin,
+            kx,
+            ky,
+            kz,
+            s_x: d[kx] / d[kz],
+            s_y: d[ky] / d[kz],
+            s_z: 1.0 / d[kz],
+        }
+    }
+
+    /// Steps 2 to 4 of [`Triangle::intersect_watertight`] for one triangle: its hit with `t_min < t < t_max`.
+    #[inline(always)]
+    pub fn intersect(&self, triangle: &Triangle, t_min: f32, t_max: f32) -> Option<TriangleHit> {
+        let [a, b, c] = triangle.vertices.map(|v| (v - self.origin).to_array());
+        let (kx, ky, kz) = (self.kx, self.ky, self.kz);
+        let sheared = |v: [f32; 3]| [v[kx] - self.s_x * v[kz], v[ky] - self.s_y * v[kz]];
+        let (a2, b2, c2) = (sheared(a), sheared(b), sheared(c));
+        let mut u = c2[0] * b2[1] - c2[1] * b2[0];
+        let mut v = a2[0] * c2[1] - a2[1] * c2[0];
+        let mut w = b2[0] * a2[1] - b2[1] * a2[0];
+        if u == 0.0 || v == 0.0 || w == 0.0 {
+            // On an edge in f32: the exact products of two f32s in f64 decide.
+            let d = |p: [f32; 2]| DVec2::new(f64::from(p[0]), f64::from(p[1]));
+            let (a2, b2, c2) = (d(a2), d(b2), d(c2));
+            let edge = |p: DVec2, q: DVec2| (p.x * q.y - p.y * q.x) as f32;
+            u = edge(c2, b2);
+            v = edge(a2, c2);
+            w = edge(b2, a2);
+        }
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return None;
+        }
+        let det = u + v + w;
+        if det == 0.0 {
+            return None;
+        }
+        let t_scaled = u * (self.s_z * a[kz]) + v * (self.s_z * b[kz]) + w * (self.s_z * c[kz]);
+        let t = t_scaled / det;
+        if !(t > t_min && t < t_max) {
+            return None;
+        }
+        Some(TriangleHit {
+            t,
+            barycentric: Vec3::new(u, v, w) / det,
+        })
+    }
+}
+
 impl Intersect for Triangle {
     /// The watertight test; normal = the front face's, `(u, v) = (b1, b2)`.
     fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
@@ -278,6 +328,35 @@ impl Bounded for Triangle {
     /// The box of the three corners.
     fn bounds(&self) -> Aabb {
         Aabb::from_points(&self.vertices)
+    }
+}
+
+impl Primitive for Triangle {
+    /// The watertight test with the ray's half computed once ([`WatertightRay`]).
+    #[inline(always)]
+    fn intersect_t(&self, ray: &PreparedRay, t_min: f32, t_max: f32) -> Option<f32> {
+        ray.watertight
+            .intersect(self, t_min, t_max)
+            .map(|hit| hit.t)
+    }
+
+    /// The separating-axis test [`triangle_overlaps_box`].
+    fn overlaps_box(&self, centre: Vec3, half: Vec3) -> bool {
+        triangle_overlaps_box(&self.vertices, centre, half)
+    }
+
+    /// The three corners projected: a triangle is the convex hull of its corners.
+    fn slab(&self, n: Vec3) -> Slab {
+        let mut slab = Slab {
+            lo: f32::INFINITY,
+            hi: f32::NEG_INFINITY,
+        };
+        for v in self.vertices {
+            let (s, error) = project(n, v);
+            slab.lo = slab.lo.min(s - error);
+            slab.hi = slab.hi.max(s + error);
+        }
+        slab
     }
 }
 

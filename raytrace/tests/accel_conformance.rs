@@ -1,28 +1,34 @@
 //! One conformance suite for every acceleration structure of section 5.3.5, always checked against brute force.
 //!
-//! Each test below is a plain generic function, `fn test<A: Accelerator>(build:
-//! impl Fn(&[Triangle]) -> A)`, run on the same deterministic scenes for every
-//! structure by one `#[test]` wrapper per (structure, test), grouped in one
-//! module per structure. The oracle is [`BruteForce`]'s nearest *primitive*
-//! (not the nearest box, the bug of bvh #159): a structure must report the
-//! same `t` and the same triangle, except that where two triangles are hit
-//! at the same `t` (a shared edge, a duplicate) either may be reported, as
-//! long as the reported triangle really is hit there.
+//! Each test is one property, checked for every structure in turn
+//! ([`AcceleratorKind::ALL`]); every assertion names the structure. The
+//! oracle is [`BruteForce`]'s nearest *primitive* (not the nearest box, the
+//! bug of bvh #159), and the agreement is exact: the same `t`, bit for bit,
+//! and the same primitive (where two are hit at exactly the same `t`, the
+//! lower index, by the structures' common rule). Every comparison also
+//! checks the shadow-ray query: `any_hit` must agree with brute force's
+//! `closest_hit(..).is_some()`.
 //!
-//! Every comparison also checks the shadow-ray query: `any_hit` must agree
-//! with brute force's `closest_hit(..).is_some()`. The scenes: random
-//! triangle soups, the teapot (N = 8) and the bunny, overlapping and nested
-//! primitives, all primitives in one plane (flat boxes), rays parallel to an
-//! axis from points on the boxes' faces (`0·∞` in a slab test), rays
-//! starting inside the scene, an empty scene, one primitive, rays that miss.
+//! The scenes: random triangle soups, the teapot (N = 8) and the bunny,
+//! overlapping and nested primitives, all primitives in one plane (flat
+//! boxes), rays parallel to an axis from points on the boxes' faces (`0·∞`
+//! in a slab test), rays starting inside the scene, an empty scene, one
+//! primitive, rays that miss; and scenes of spheres and triangles mixed, as
+//! the tracer builds them ([`ScenePrimitive`]: a sphereflake, nested and
+//! duplicated spheres, a teapot), queried the way the tracer queries them:
+//! primary rays, secondary rays from the hit points with `t_min` =
+//! [`RAY_EPSILON`], and shadow segments to lights over
+//! `(SHADOW_EPSILON, d − SHADOW_EPSILON)`.
 
 use glam::Vec3;
 use lighting::random::SplitMix64;
 use raytrace::Ray;
-use raytrace::accel::bvh::Bvh;
-use raytrace::accel::kdop::{Kdop3, Kdop7, Kdop13};
 use raytrace::accel::primary_rays::{PrimaryRays, benchmark_teapot, mesh_triangles};
-use raytrace::accel::{Accelerator, BruteForce, PrimitiveHit, Stats};
+use raytrace::accel::{Accelerator, AcceleratorKind, BruteForce, Primitive, Stats};
+use raytrace::objects::ScenePrimitive;
+use raytrace::offset::{RAY_EPSILON, SHADOW_EPSILON};
+use raytrace::sphere::Sphere;
+use raytrace::sphereflake::sphereflake;
 use raytrace::triangle::Triangle;
 use shading::bench_scene::Up;
 use shading::mesh::Mesh;
@@ -77,19 +83,19 @@ fn camera_rays(triangles: &[Triangle], up: Up, size: u32) -> Vec<Ray> {
     (0..rays.len()).map(|k| rays.ray(k)).collect()
 }
 
-/// The smallest box around the triangles, as `(min, max)`.
-fn bounds(triangles: &[Triangle]) -> (Vec3, Vec3) {
-    triangles
+/// The smallest box around the primitives, as `(min, max)`.
+fn bounds<P: Primitive>(primitives: &[P]) -> (Vec3, Vec3) {
+    primitives
         .iter()
-        .flat_map(|t| t.vertices)
-        .fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| {
-            (lo.min(p), hi.max(p))
+        .map(|p| p.bounds())
+        .fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), b| {
+            (lo.min(b.min), hi.max(b.max))
         })
 }
 
 /// `n` rays from points around the scene's box aimed at random points inside it.
-fn rays_into(triangles: &[Triangle], n: usize, seed: u64) -> Vec<Ray> {
-    let (lo, hi) = bounds(triangles);
+fn rays_into<P: Primitive>(primitives: &[P], n: usize, seed: u64) -> Vec<Ray> {
+    let (lo, hi) = bounds(primitives);
     let (centre, radius) = ((lo + hi) * 0.5, (hi - lo).length());
     let mut rng = SplitMix64::new(seed);
     (0..n)
@@ -198,107 +204,126 @@ fn voxels() -> Vec<Triangle> {
     triangles
 }
 
+/// Spheres and triangles as the tracer holds them: a level-2 sphereflake, a teapot beside it, a floor of two triangles,
+/// a sphere nested in another, and two duplicate spheres (every hit on them a tie).
+fn mixed_scene() -> Vec<ScenePrimitive> {
+    let mut scene: Vec<ScenePrimitive> = sphereflake(Vec3::new(0.0, 1.0, 0.0), 1.0, 2)
+        .into_iter()
+        .map(ScenePrimitive::Sphere)
+        .collect();
+    let teapot = mesh_triangles(&benchmark_teapot(4));
+    scene.extend(teapot.into_iter().map(|t| {
+        let [a, b, c] = t.vertices.map(|v| v * 0.4 + Vec3::new(2.5, 0.0, 0.5));
+        ScenePrimitive::Triangle(Triangle::new(a, b, c))
+    }));
+    let floor = [
+        Vec3::new(-30.0, 0.0, -30.0),
+        Vec3::new(30.0, 0.0, -30.0),
+        Vec3::new(30.0, 0.0, 30.0),
+        Vec3::new(-30.0, 0.0, 30.0),
+    ];
+    scene.push(ScenePrimitive::Triangle(Triangle::new(
+        floor[0], floor[2], floor[1],
+    )));
+    scene.push(ScenePrimitive::Triangle(Triangle::new(
+        floor[0], floor[3], floor[2],
+    )));
+    let outer = Sphere::new(Vec3::new(-2.5, 0.8, 0.5), 0.8);
+    scene.push(ScenePrimitive::Sphere(outer));
+    scene.push(ScenePrimitive::Sphere(Sphere::new(outer.center, 0.3)));
+    let twin = Sphere::new(Vec3::new(0.5, 0.4, 2.5), 0.4);
+    scene.extend([ScenePrimitive::Sphere(twin), ScenePrimitive::Sphere(twin)]);
+    scene
+}
+
+/// Primary rays through a `size × size` image of a camera looking at the mixed scene.
+fn mixed_camera_rays(size: u32) -> Vec<Ray> {
+    let eye = Vec3::new(1.0, 3.0, 7.0);
+    let look_at = Vec3::new(0.0, 0.8, 0.0);
+    let w = (look_at - eye).normalize();
+    let u = w.cross(Vec3::Y).normalize();
+    let v = u.cross(w);
+    (0..size * size)
+        .map(|k| {
+            let (i, j) = (k % size, k / size);
+            let s = (i as f32 + 0.5) / size as f32 - 0.5;
+            let t = 0.5 - (j as f32 + 0.5) / size as f32;
+            Ray::new(eye, (w + 1.2 * s * u + 1.2 * t * v).normalize())
+        })
+        .collect()
+}
+
 // ---------------------------------------------------------------------------
 // The oracle
 // ---------------------------------------------------------------------------
 
-/// Asserts that `got` is brute force's nearest hit `expected` (same t; same triangle unless t ties).
-fn assert_same_nearest(
-    name: &str,
-    scene: &[Triangle],
-    ray: &Ray,
-    t_range: (f32, f32),
-    expected: Option<PrimitiveHit>,
-    got: Option<PrimitiveHit>,
-) {
-    match (expected, got) {
-        (None, None) => {}
-        (Some(e), Some(g)) => {
-            let tolerance = 1e-6 * e.t.abs().max(1.0);
-            assert!(
-                (e.t - g.t).abs() <= tolerance,
-                "{name}: nearest t {} instead of {} (triangle {} instead of {}) for {ray:?}",
-                g.t,
-                e.t,
-                g.triangle,
-                e.triangle
-            );
-            if e.triangle != g.triangle {
-                // A tie: the reported triangle must really be hit at that t.
-                let again =
-                    scene[g.triangle as usize].intersect_watertight(ray, t_range.0, t_range.1);
-                assert_eq!(
-                    again.map(|h| h.t),
-                    Some(g.t),
-                    "{name}: triangle {} reported at t = {} is not hit there, for {ray:?}",
-                    g.triangle,
-                    g.t
-                );
-            }
-        }
-        (e, g) => panic!("{name}: {g:?} instead of brute force's {e:?} for {ray:?}"),
-    }
+/// Every structure built over `scene`, brute force first.
+fn all_structures<P: Primitive + 'static>(scene: &[P]) -> Vec<Box<dyn Accelerator<P>>> {
+    AcceleratorKind::ALL
+        .into_iter()
+        .map(|kind| kind.build(scene))
+        .collect()
 }
 
-/// Checks closest_hit and any_hit of `accel` against brute force on every ray, over `(t_min, t_max)`.
-fn check_rays<A: Accelerator>(accel: &A, scene: &[Triangle], rays: &[Ray], t_min: f32, t_max: f32) {
+/// Checks every structure's closest_hit and any_hit against brute force on every ray, over `(t_min, t_max)`.
+fn check_rays<P: Primitive + 'static>(
+    structures: &[Box<dyn Accelerator<P>>],
+    scene: &[P],
+    rays: &[Ray],
+    t_min: f32,
+    t_max: f32,
+) {
     let oracle = BruteForce::new(scene);
-    let name = accel.name();
     let mut stats = Stats::default();
     for ray in rays {
         let expected = oracle.closest_hit(ray, t_min, t_max, &mut stats);
-        let got = accel.closest_hit(ray, t_min, t_max, &mut stats);
-        assert_same_nearest(&name, scene, ray, (t_min, t_max), expected, got);
-        assert_eq!(
-            accel.any_hit(ray, t_min, t_max, &mut stats),
-            expected.is_some(),
-            "{name}: any_hit disagrees with brute force for {ray:?}"
-        );
+        for accel in structures {
+            let name = accel.name();
+            assert_eq!(
+                accel.closest_hit(ray, t_min, t_max, &mut stats),
+                expected,
+                "{name}: not brute force's nearest hit over ({t_min}, {t_max}) for {ray:?}"
+            );
+            assert_eq!(
+                accel.any_hit(ray, t_min, t_max, &mut stats),
+                expected.is_some(),
+                "{name}: any_hit disagrees with brute force over ({t_min}, {t_max}) for {ray:?}"
+            );
+        }
     }
 }
 
+/// [`check_rays`] on a scene of its own: builds every structure over it first.
+fn check_scene<P: Primitive + 'static>(scene: &[P], rays: &[Ray], t_min: f32, t_max: f32) {
+    check_rays(&all_structures(scene), scene, rays, t_min, t_max);
+}
+
 // ---------------------------------------------------------------------------
-// The generic tests: one function per property, for any structure
+// The properties: one test each, for every structure
 // ---------------------------------------------------------------------------
 
-/// Random soups of 1, 10, 300 and 2,000 triangles, rays aimed into them.
-fn closest_hit_matches_brute_force_on_random_soups<A: Accelerator>(
-    build: impl Fn(&[Triangle]) -> A,
-) {
+#[test]
+fn closest_hit_matches_brute_force_on_random_soups() {
     for (n, seed) in [(1, 1), (10, 2), (300, 3), (2000, 4)] {
         let scene = random_soup(n, seed);
-        let accel = build(&scene);
-        check_rays(
-            &accel,
-            &scene,
-            &rays_into(&scene, 400, seed + 100),
-            0.0,
-            f32::INFINITY,
-        );
+        let structures = all_structures(&scene);
+        let rays = rays_into(&scene, 400, seed + 100);
+        check_rays(&structures, &scene, &rays, 0.0, f32::INFINITY);
         // A t_min > 0, as for a secondary ray.
-        check_rays(
-            &accel,
-            &scene,
-            &rays_into(&scene, 100, seed + 200),
-            0.5,
-            f32::INFINITY,
-        );
+        let rays = rays_into(&scene, 100, seed + 200);
+        check_rays(&structures, &scene, &rays, 0.5, f32::INFINITY);
     }
 }
 
 /// The benchmark's teapot at N = 8 (closed patches, shared edges, degenerate triangles) through its own camera.
-fn closest_hit_matches_brute_force_on_the_teapot<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
+#[test]
+fn closest_hit_matches_brute_force_on_the_teapot() {
     let scene = teapot();
-    let accel = build(&scene);
+    let structures = all_structures(&scene);
+    let rays = camera_rays(&scene, Up::Z, 24);
+    check_rays(&structures, &scene, &rays, 0.0, f32::INFINITY);
     check_rays(
-        &accel,
-        &scene,
-        &camera_rays(&scene, Up::Z, 24),
-        0.0,
-        f32::INFINITY,
-    );
-    check_rays(
-        &accel,
+        &structures,
         &scene,
         &rays_into(&scene, 200, 5),
         0.0,
@@ -306,19 +331,14 @@ fn closest_hit_matches_brute_force_on_the_teapot<A: Accelerator>(build: impl Fn(
     );
 }
 
-/// The bunny through its benchmark camera.
-fn closest_hit_matches_brute_force_on_the_bunny<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
+#[test]
+fn closest_hit_matches_brute_force_on_the_bunny() {
     let scene = bunny();
-    let accel = build(&scene);
+    let structures = all_structures(&scene);
+    let rays = camera_rays(&scene, Up::Y, 24);
+    check_rays(&structures, &scene, &rays, 0.0, f32::INFINITY);
     check_rays(
-        &accel,
-        &scene,
-        &camera_rays(&scene, Up::Y, 24),
-        0.0,
-        f32::INFINITY,
-    );
-    check_rays(
-        &accel,
+        &structures,
         &scene,
         &rays_into(&scene, 200, 6),
         0.0,
@@ -326,14 +346,13 @@ fn closest_hit_matches_brute_force_on_the_bunny<A: Accelerator>(build: impl Fn(&
     );
 }
 
-/// Duplicates, nested and crossing triangles: overlapping and nested boxes.
-fn overlapping_and_nested_primitives_match_brute_force<A: Accelerator>(
-    build: impl Fn(&[Triangle]) -> A,
-) {
+/// Duplicates, nested and crossing triangles: overlapping and nested boxes, and ties in t.
+#[test]
+fn overlapping_and_nested_primitives_match_brute_force() {
     let scene = overlapping_and_nested();
-    let accel = build(&scene);
+    let structures = all_structures(&scene);
     check_rays(
-        &accel,
+        &structures,
         &scene,
         &rays_into(&scene, 600, 7),
         0.0,
@@ -347,17 +366,16 @@ fn overlapping_and_nested_primitives_match_brute_force<A: Accelerator>(
             Ray::new(Vec3::new(p.x, p.y, 5.0), -Vec3::Z)
         })
         .collect();
-    check_rays(&accel, &scene, &down, 0.0, f32::INFINITY);
+    check_rays(&structures, &scene, &down, 0.0, f32::INFINITY);
 }
 
 /// All triangles in one plane: flat boxes, hit across the plane and missed by rays in it.
-fn coplanar_primitives_in_flat_boxes_match_brute_force<A: Accelerator>(
-    build: impl Fn(&[Triangle]) -> A,
-) {
+#[test]
+fn coplanar_primitives_in_flat_boxes_match_brute_force() {
     let scene = coplanar();
-    let accel = build(&scene);
+    let structures = all_structures(&scene);
     check_rays(
-        &accel,
+        &structures,
         &scene,
         &rays_into(&scene, 400, 9),
         0.0,
@@ -378,13 +396,13 @@ fn coplanar_primitives_in_flat_boxes_match_brute_force<A: Accelerator>(
         let phi = std::f32::consts::TAU * rng.next_f32();
         rays.push(Ray::new(p, Vec3::new(phi.cos(), 0.0, phi.sin())));
     }
-    check_rays(&accel, &scene, &rays, 0.0, f32::INFINITY);
+    check_rays(&structures, &scene, &rays, 0.0, f32::INFINITY);
 }
 
 /// Rays along ±x, ±y, ±z from integer and half-integer points: on box faces, so `(min − O)·(1/0)` would be `0·∞`.
-fn rays_parallel_to_an_axis_match_brute_force<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
+#[test]
+fn rays_parallel_to_an_axis_match_brute_force() {
     let scene = voxels();
-    let accel = build(&scene);
     let mut rays = Vec::new();
     for a in 0..9 {
         for b in 0..9 {
@@ -401,10 +419,9 @@ fn rays_parallel_to_an_axis_match_brute_force<A: Accelerator>(build: impl Fn(&[T
             }
         }
     }
-    check_rays(&accel, &scene, &rays, 0.0, f32::INFINITY);
+    check_scene(&scene, &rays, 0.0, f32::INFINITY);
     // The same on the teapot, whose boxes have arbitrary coordinates.
     let scene = teapot();
-    let accel = build(&scene);
     let mut rng = SplitMix64::new(11);
     let rays: Vec<Ray> = (0..300)
         .map(|k| {
@@ -413,15 +430,13 @@ fn rays_parallel_to_an_axis_match_brute_force<A: Accelerator>(build: impl Fn(&[T
             Ray::new(p - 6.0 * d, d)
         })
         .collect();
-    check_rays(&accel, &scene, &rays, 0.0, f32::INFINITY);
+    check_scene(&scene, &rays, 0.0, f32::INFINITY);
 }
 
 /// Rays that start inside the scene's bounds (and inside the teapot), in every direction.
-fn rays_starting_inside_the_bounds_match_brute_force<A: Accelerator>(
-    build: impl Fn(&[Triangle]) -> A,
-) {
+#[test]
+fn rays_starting_inside_the_bounds_match_brute_force() {
     for scene in [random_soup(500, 12), teapot()] {
-        let accel = build(&scene);
         let (lo, hi) = bounds(&scene);
         let mut rng = SplitMix64::new(13);
         let rays: Vec<Ray> = (0..400)
@@ -431,49 +446,61 @@ fn rays_starting_inside_the_bounds_match_brute_force<A: Accelerator>(
                 Ray::new(origin, random_direction(&mut rng))
             })
             .collect();
-        check_rays(&accel, &scene, &rays, 0.0, f32::INFINITY);
+        check_scene(&scene, &rays, 0.0, f32::INFINITY);
     }
 }
 
-/// No triangles: nothing is hit, by either query.
-fn an_empty_scene_hits_nothing<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
-    let accel = build(&[]);
+/// No primitives: nothing is hit, by either query, and nothing is tested.
+#[test]
+fn an_empty_scene_hits_nothing() {
     let mut rng = SplitMix64::new(14);
-    let mut stats = Stats::default();
-    for _ in 0..50 {
-        let ray = Ray::new(random_point(&mut rng, 2.0), random_direction(&mut rng));
-        assert_eq!(
-            accel.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats),
-            None
-        );
-        assert!(!accel.any_hit(&ray, 0.0, f32::INFINITY, &mut stats));
+    let rays: Vec<Ray> = (0..50)
+        .map(|_| Ray::new(random_point(&mut rng, 2.0), random_direction(&mut rng)))
+        .chain([Ray::new(Vec3::ZERO, Vec3::X)])
+        .collect();
+    for accel in all_structures::<ScenePrimitive>(&[]) {
+        let mut stats = Stats::default();
+        for ray in &rays {
+            assert_eq!(
+                accel.closest_hit(ray, 0.0, f32::INFINITY, &mut stats),
+                None,
+                "{}",
+                accel.name()
+            );
+            assert!(
+                !accel.any_hit(ray, 0.0, f32::INFINITY, &mut stats),
+                "{}",
+                accel.name()
+            );
+        }
+        assert_eq!(stats.primitive_tests, 0, "{}", accel.name());
     }
-    let axis = Ray::new(Vec3::ZERO, Vec3::X);
-    assert_eq!(
-        accel.closest_hit(&axis, 0.0, f32::INFINITY, &mut stats),
-        None
-    );
-    assert_eq!(stats.primitive_tests, 0);
 }
 
-/// A single triangle: hit where brute force hits it, at its index 0, and missed beside it.
-fn one_primitive_is_found<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
+/// A single triangle: hit where brute force hits it, at its index 0, missed beside it and beyond `t_max`.
+#[test]
+fn one_primitive_is_found() {
     let scene = [Triangle::new(
         Vec3::new(0.0, 0.0, -2.0),
         Vec3::new(1.0, 0.0, -2.0),
         Vec3::new(0.0, 1.0, -2.0),
     )];
-    let accel = build(&scene);
-    let mut stats = Stats::default();
-    let hit = accel
-        .closest_hit(
-            &Ray::new(Vec3::new(0.25, 0.25, 0.0), -Vec3::Z),
-            0.0,
-            f32::INFINITY,
-            &mut stats,
-        )
-        .expect("a ray through the triangle hits it");
-    assert_eq!((hit.t, hit.triangle), (2.0, 0));
+    let through = Ray::new(Vec3::new(0.25, 0.25, 0.0), -Vec3::Z);
+    let structures = all_structures(&scene);
+    for accel in &structures {
+        let hit = accel.closest_hit(&through, 0.0, f32::INFINITY, &mut Stats::default());
+        assert_eq!(
+            hit.map(|h| (h.t, h.primitive)),
+            Some((2.0, 0)),
+            "{}",
+            accel.name()
+        );
+        assert!(
+            !accel.any_hit(&through, 0.0, 1.9, &mut Stats::default()),
+            "{}: a hit beyond t_max",
+            accel.name()
+        );
+    }
     // Through its vertex and along its edge: brute force decides.
     let rays = [
         Ray::new(Vec3::new(0.0, 0.0, 0.0), -Vec3::Z),
@@ -482,27 +509,21 @@ fn one_primitive_is_found<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
         Ray::new(Vec3::new(0.6, 0.6, 0.0), -Vec3::Z),
         Ray::new(Vec3::new(0.25, 0.25, -4.0), Vec3::Z),
     ];
-    check_rays(&accel, &scene, &rays, 0.0, f32::INFINITY);
+    check_rays(&structures, &scene, &rays, 0.0, f32::INFINITY);
     check_rays(
-        &accel,
+        &structures,
         &scene,
         &rays_into(&scene, 100, 15),
         0.0,
         f32::INFINITY,
     );
-    // Not beyond t_max.
-    assert!(!accel.any_hit(
-        &Ray::new(Vec3::new(0.25, 0.25, 0.0), -Vec3::Z),
-        0.0,
-        1.9,
-        &mut stats
-    ));
 }
 
-/// Rays pointing away from the scene, or passing beside it: no hit, and no triangle tested.
-fn rays_that_miss_everything_hit_nothing<A: Accelerator>(build: impl Fn(&[Triangle]) -> A) {
+/// Rays pointing away from the scene, or passing beside it: no hit, and (but for brute force) no primitive tested.
+#[test]
+fn rays_that_miss_everything_hit_nothing() {
     let scene = teapot();
-    let accel = build(&scene);
+    let structures = all_structures(&scene);
     let (lo, hi) = bounds(&scene);
     let (centre, radius) = ((lo + hi) * 0.5, (hi - lo).length());
     let mut rng = SplitMix64::new(16);
@@ -516,554 +537,134 @@ fn rays_that_miss_everything_hit_nothing<A: Accelerator>(build: impl Fn(&[Triang
                 continue;
             }
             let ray = Ray::new(origin, d);
-            let mut stats = Stats::default();
-            assert_eq!(
-                accel.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats),
-                None,
-                "{ray:?}"
-            );
-            assert!(!accel.any_hit(&ray, 0.0, f32::INFINITY, &mut stats));
-            if d == away {
+            for accel in &structures {
+                let mut stats = Stats::default();
+                let name = accel.name();
                 assert_eq!(
-                    stats.primitive_tests,
-                    0,
-                    "{}: a ray leaving the scene's box tests no triangle",
-                    accel.name()
+                    accel.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats),
+                    None,
+                    "{name}: {ray:?}"
                 );
+                assert!(
+                    !accel.any_hit(&ray, 0.0, f32::INFINITY, &mut stats),
+                    "{name}"
+                );
+                // Brute force tests every primitive: the point of the others is not to.
+                if d == away && name != "brute_force" {
+                    assert_eq!(
+                        stats.primitive_tests, 0,
+                        "{name}: a ray leaving the scene's box tests no primitive"
+                    );
+                }
             }
         }
     }
 }
 
-/// Shadow rays: any_hit agrees with closest_hit, stops at the first occluder, and tests no more triangles than closest_hit.
-fn any_hit_agrees_with_closest_hit_and_tests_no_more<A: Accelerator>(
-    build: impl Fn(&[Triangle]) -> A,
-) {
+/// Shadow rays: any_hit agrees with closest_hit and brute force, stops at the first occluder, and tests no more primitives than closest_hit.
+#[test]
+fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
     let scene = teapot();
-    let accel = build(&scene);
     let oracle = BruteForce::new(&scene);
     let (lo, hi) = bounds(&scene);
-    let mut rng = SplitMix64::new(17);
-    let mut fewer = 0;
-    for k in 0..400 {
-        // A segment from a point in the box to a "light" outside it: t_max is the light's distance.
-        let p = lo + (hi - lo) * Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
-        let light = (lo + hi) * 0.5 + random_direction(&mut rng) * 8.0;
-        let to_light = light - p;
-        let ray = Ray::new(p, to_light.normalize());
-        let t_max = if k % 2 == 0 {
-            to_light.length()
-        } else {
-            f32::INFINITY
-        };
-        let (mut closest_stats, mut any_stats) = (Stats::default(), Stats::default());
-        let closest = accel.closest_hit(&ray, 0.0, t_max, &mut closest_stats);
-        let any = accel.any_hit(&ray, 0.0, t_max, &mut any_stats);
+    for accel in all_structures(&scene) {
         let name = accel.name();
-        assert_eq!(
-            any,
-            closest.is_some(),
-            "{name}: any_hit disagrees with closest_hit for {ray:?}"
-        );
-        assert_eq!(
-            any,
-            oracle.any_hit(&ray, 0.0, t_max, &mut Stats::default()),
-            "{name}: {ray:?}"
-        );
-        assert!(
-            any_stats.primitive_tests <= closest_stats.primitive_tests,
-            "{name}: any_hit tested {} triangles, closest_hit {}",
-            any_stats.primitive_tests,
-            closest_stats.primitive_tests
-        );
-        fewer += usize::from(any_stats.primitive_tests < closest_stats.primitive_tests);
-    }
-    assert!(fewer > 0, "any_hit never stopped early");
-}
-
-// ---------------------------------------------------------------------------
-// The structures: one module each, one #[test] per generic test
-// ---------------------------------------------------------------------------
-
-mod brute_force {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> BruteForce {
-        BruteForce::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-    // Brute force tests every triangle, so `rays_that_miss_everything_hit_nothing`
-    // (which asks for no triangle tests) does not apply to it.
-}
-
-mod bvh_median {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> Bvh {
-        Bvh::median(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
+        let mut rng = SplitMix64::new(17);
+        let mut fewer = 0;
+        for k in 0..400 {
+            // A segment from a point in the box to a "light" outside it: t_max is the light's distance.
+            let p = lo + (hi - lo) * Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+            let light = (lo + hi) * 0.5 + random_direction(&mut rng) * 8.0;
+            let to_light = light - p;
+            let ray = Ray::new(p, to_light.normalize());
+            let t_max = if k % 2 == 0 {
+                to_light.length()
+            } else {
+                f32::INFINITY
+            };
+            let (mut closest_stats, mut any_stats) = (Stats::default(), Stats::default());
+            let closest = accel.closest_hit(&ray, 0.0, t_max, &mut closest_stats);
+            let any = accel.any_hit(&ray, 0.0, t_max, &mut any_stats);
+            assert_eq!(
+                any,
+                closest.is_some(),
+                "{name}: any_hit against closest_hit, {ray:?}"
+            );
+            assert_eq!(
+                any,
+                oracle.any_hit(&ray, 0.0, t_max, &mut Stats::default()),
+                "{name}: any_hit against brute force, {ray:?}"
+            );
+            assert!(
+                any_stats.primitive_tests <= closest_stats.primitive_tests,
+                "{name}: any_hit tested {} primitives, closest_hit {}",
+                any_stats.primitive_tests,
+                closest_stats.primitive_tests
+            );
+            fewer += usize::from(any_stats.primitive_tests < closest_stats.primitive_tests);
+        }
+        assert!(fewer > 0, "{name}: any_hit never stopped early");
     }
 }
 
-mod bvh_sah {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> Bvh {
-        Bvh::sah(triangles)
+/// Spheres and triangles in one structure, queried as the tracer queries it:
+/// primary rays, a secondary ray from each hit, and shadow segments to two lights.
+#[test]
+fn mixed_spheres_and_triangles_match_brute_force_with_the_tracers_t_ranges() {
+    let scene = mixed_scene();
+    let structures = all_structures(&scene);
+    let oracle = BruteForce::new(&scene);
+    let primary = mixed_camera_rays(40);
+    check_rays(&structures, &scene, &primary, RAY_EPSILON, f32::INFINITY);
+    let lights = [Vec3::new(-4.0, 8.0, 5.0), Vec3::new(6.0, 4.0, 2.0)];
+    let mut hits = 0;
+    for ray in &primary {
+        let Some(hit) = oracle.closest_hit(ray, RAY_EPSILON, f32::INFINITY, &mut Stats::default())
+        else {
+            continue;
+        };
+        hits += 1;
+        let point = ray.at(hit.t);
+        // A secondary ray from the hit point, starting exactly there (the tracer's rule), in a random direction.
+        let mut rng = SplitMix64::new(u64::from(hit.primitive));
+        let onward = Ray::new(point, random_direction(&mut rng));
+        check_rays(&structures, &scene, &[onward], RAY_EPSILON, f32::INFINITY);
+        for light in lights {
+            let to_light = light - point;
+            let distance = to_light.length();
+            let shadow = Ray::new(point, to_light / distance);
+            let segment = (SHADOW_EPSILON, distance - SHADOW_EPSILON);
+            check_rays(&structures, &scene, &[shadow], segment.0, segment.1);
+        }
     }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
+    assert!(
+        hits > 1000,
+        "only {hits} of 1600 primary rays hit the scene"
+    );
 }
 
-mod kdop3 {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> Kdop3 {
-        Kdop3::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-}
-
-mod kdop7 {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> Kdop7 {
-        Kdop7::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-}
-
-mod kdop13 {
-    use super::*;
-
-    fn build(triangles: &[Triangle]) -> Kdop13 {
-        Kdop13::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-}
-
-// ---------------------------------------------------------------------------
-// The other structures of section 5.3.5 (uniform grid, kd-tree, octree):
-// one module each, with the same wrappers as above, below this line.
-// ---------------------------------------------------------------------------
-
-mod grid {
-    use super::*;
-    use raytrace::accel::grid::UniformGrid;
-
-    fn build(triangles: &[Triangle]) -> UniformGrid {
-        UniformGrid::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-}
-
-mod kdtree {
-    use super::*;
-    use raytrace::accel::kdtree::KdTree;
-
-    fn build(triangles: &[Triangle]) -> KdTree {
-        KdTree::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
-    }
-}
-
-mod octree {
-    use super::*;
-    use raytrace::accel::octree::Octree;
-
-    fn build(triangles: &[Triangle]) -> Octree {
-        Octree::new(triangles)
-    }
-
-    #[test]
-    fn closest_hit_matches_brute_force_on_random_soups() {
-        super::closest_hit_matches_brute_force_on_random_soups(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_teapot() {
-        super::closest_hit_matches_brute_force_on_the_teapot(build);
-    }
-    #[test]
-    fn closest_hit_matches_brute_force_on_the_bunny() {
-        super::closest_hit_matches_brute_force_on_the_bunny(build);
-    }
-    #[test]
-    fn overlapping_and_nested_primitives_match_brute_force() {
-        super::overlapping_and_nested_primitives_match_brute_force(build);
-    }
-    #[test]
-    fn coplanar_primitives_in_flat_boxes_match_brute_force() {
-        super::coplanar_primitives_in_flat_boxes_match_brute_force(build);
-    }
-    #[test]
-    fn rays_parallel_to_an_axis_match_brute_force() {
-        super::rays_parallel_to_an_axis_match_brute_force(build);
-    }
-    #[test]
-    fn rays_starting_inside_the_bounds_match_brute_force() {
-        super::rays_starting_inside_the_bounds_match_brute_force(build);
-    }
-    #[test]
-    fn an_empty_scene_hits_nothing() {
-        super::an_empty_scene_hits_nothing(build);
-    }
-    #[test]
-    fn one_primitive_is_found() {
-        super::one_primitive_is_found(build);
-    }
-    #[test]
-    fn any_hit_agrees_with_closest_hit_and_tests_no_more() {
-        super::any_hit_agrees_with_closest_hit_and_tests_no_more(build);
-    }
-    #[test]
-    fn rays_that_miss_everything_hit_nothing() {
-        super::rays_that_miss_everything_hit_nothing(build);
+/// Where primitives are hit at exactly the same t (duplicates), every structure reports the lower index, as brute force does.
+#[test]
+fn a_tie_in_t_goes_to_the_lower_index_in_every_structure() {
+    // The duplicate spheres are the last two primitives of the mixed scene.
+    let scene = mixed_scene();
+    let twin = scene.len() - 2;
+    let ScenePrimitive::Sphere(sphere) = scene[twin] else {
+        panic!("the mixed scene ends with two spheres");
+    };
+    let mut rng = SplitMix64::new(18);
+    for accel in all_structures(&scene) {
+        for _ in 0..50 {
+            let target = sphere.center + random_point(&mut rng, 0.2);
+            let origin = sphere.center + Vec3::new(0.3, 1.0, 3.0);
+            let ray = Ray::new(origin, (target - origin).normalize());
+            let hit = accel.closest_hit(&ray, 0.0, f32::INFINITY, &mut Stats::default());
+            assert_eq!(
+                hit.map(|h| h.primitive as usize),
+                Some(twin),
+                "{}: the first of the two identical spheres",
+                accel.name()
+            );
+        }
     }
 }

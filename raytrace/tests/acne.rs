@@ -4,7 +4,7 @@
 //! sends a shadow ray towards a light that nothing else blocks; every hit of
 //! that shadow ray is a self-hit (acne). The fraction of self-hits is
 //! counted for a sphere and a tilted plane, near the origin and at
-//! coordinates around 10⁴, with no remedy (`t_min = 0`), with the fixed
+//! coordinates around 10⁴ and 10⁵, with no remedy (`t_min = 0`), with the fixed
 //! [`SHADOW_EPSILON`] along t, and with the origin offset scaled to the hit
 //! point's magnitude ([`spawn_ray`]).
 
@@ -101,8 +101,11 @@ fn plane_scene(shift: Vec3) -> [f64; 3] {
     measure(&format!("tilted plane at {shift}"), &setup)
 }
 
-/// Far from the origin: one ulp of 10⁴ is 2⁻¹⁰ ≈ 10⁻³, ten times `SHADOW_EPSILON`.
+/// Far from the origin: one ulp of 10⁴ is 2⁻¹⁰ ≈ 10⁻³, as large as `SHADOW_EPSILON`.
 const FAR: [Vec3; 2] = [Vec3::splat(1.0e4), Vec3::new(1.0e4, -3.0e3, 7.0e3)];
+
+/// Farther: one ulp of 10⁵ is 2⁻⁷ ≈ 8·10⁻³, eight times `SHADOW_EPSILON`.
+const FARTHER: [Vec3; 2] = [Vec3::splat(1.0e5), Vec3::new(1.0e5, -3.0e4, 7.0e4)];
 
 #[test]
 fn shadow_rays_from_f32_hit_points_hit_their_own_surface_without_an_offset() {
@@ -120,13 +123,14 @@ fn the_fixed_shadow_epsilon_removes_the_acne_near_the_origin() {
 }
 
 #[test]
-fn the_fixed_shadow_epsilon_fails_at_coordinates_of_ten_thousand() {
-    for shift in FAR {
+fn the_fixed_shadow_epsilon_fails_at_coordinates_of_a_hundred_thousand() {
+    for shift in FARTHER {
         let [none, sphere, _] = sphere_scene(shift);
         assert!(none > 0.1, "{none}");
         let [none, plane, _] = plane_scene(shift);
         assert!(none > 0.1, "{none}");
-        // Measured: 43.2% and 40.0% on the sphere, 45.1% and 26.3% on the plane.
+        // Measured: 43.3% and 43.4% on the sphere, 35.2% and 16.2% on the plane. (At 10⁴,
+        // where one ulp is about SHADOW_EPSILON, it begins: 6.9% and 2.5% on the sphere.)
         assert!(sphere > 0.1 && plane > 0.1, "{shift}: {sphere}, {plane}");
     }
 }

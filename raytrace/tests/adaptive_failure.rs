@@ -53,7 +53,8 @@ fn adaptive_sampling_misses_a_distant_sphere_off_the_pixel_diagonal_that_regular
                     ..Material::default()
                 },
                 hook: None,
-            }],
+            }]
+            .into(),
             lights: Vec::new(),
             ambient_light: Vec3::ONE,
             background: Vec3::ZERO,

@@ -35,6 +35,7 @@
 //! The shading itself (Blinn-Phong, the weights, the recursion rules)
 //! matches POV-Ray to a 16-bit step everywhere else.
 
+use raytrace::povray::{compare, read_linear_png};
 use raytrace::render::RenderConfig;
 use raytrace::scene::Scene;
 use std::path::Path;
@@ -42,63 +43,42 @@ use std::path::Path;
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
 const REFERENCE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/spheres.png");
 
-/// PSNR of linear values in [0, 1]: `10·log10(1 / MSE)`.
-fn psnr(mse: f64) -> f64 {
-    10.0 * (1.0 / mse).log10()
-}
-
 #[test]
 fn spheres_json_matches_the_povray_reference_to_50_db() {
     let scene = Scene::load(SCENE).expect("the bundled scene loads");
     let ours = scene.render(&RenderConfig::default()).image;
-    let reference = image::open(REFERENCE)
-        .expect("the POV-Ray reference is in tests/reference")
-        .to_rgb16();
-    assert_eq!(
-        (ours.width(), ours.height()),
-        reference.dimensions(),
-        "the scene and the reference differ in size"
-    );
-
-    let mut squared = 0.0f64;
-    let mut far_apart = 0usize;
-    let mut diff = image::RgbImage::new(ours.width(), ours.height());
-    for ((x, y, p), q) in ours.enumerate_pixels().zip(reference.pixels()) {
-        let mut worst = 0.0f64;
-        for c in 0..3 {
-            let a = f64::from(p.0[c].clamp(0.0, 1.0));
-            let b = f64::from(q.0[c]) / 65535.0;
-            squared += (a - b) * (a - b);
-            worst = worst.max((a - b).abs());
-        }
-        if worst > 1.0 / 255.0 {
-            far_apart += 1;
-        }
-        let shade = (worst * 255.0 * 16.0).min(255.0) as u8;
-        diff.put_pixel(x, y, image::Rgb([shade, shade, shade]));
-    }
-    let pixels = (ours.width() * ours.height()) as usize;
-    let mse = squared / (3 * pixels) as f64;
-    let db = psnr(mse);
-    let share = far_apart as f64 / pixels as f64;
+    let reference =
+        read_linear_png(Path::new(REFERENCE)).expect("the POV-Ray reference is in tests/reference");
+    let c = compare(&ours, &reference).expect("the scene and the reference have the same size");
 
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("povray_reference");
     std::fs::create_dir_all(&out).unwrap();
     lighting::output::write_png_linear16(&ours, &out.join("ours.png")).unwrap();
+    let diff = image::RgbImage::from_fn(ours.width(), ours.height(), |x, y| {
+        let (p, q) = (ours.get_pixel(x, y).0, reference.get_pixel(x, y).0);
+        let worst = (0..3)
+            .map(|c| (p[c].clamp(0.0, 1.0) - q[c]).abs())
+            .fold(0.0f32, f32::max);
+        let shade = (worst * 255.0 * 16.0).min(255.0) as u8;
+        image::Rgb([shade, shade, shade])
+    });
     diff.save(out.join("diff.png")).unwrap();
     println!(
-        "spheres.json against POV-Ray: PSNR {db:.2} dB, {far_apart} of {pixels} pixels ({:.3} %) more than 1/255 apart",
-        100.0 * share
+        "spheres.json against POV-Ray: PSNR {:.2} dB, {} of {} pixels ({:.3} %) more than 1/255 apart",
+        c.psnr_db,
+        c.far_apart,
+        c.pixels,
+        100.0 * c.far_apart_share()
     );
     println!(
         "our render: {}, differences (x16): {}",
         out.join("ours.png").display(),
         out.join("diff.png").display()
     );
-    assert!(db >= 50.0, "PSNR {db:.2} dB is below 50 dB");
+    assert!(c.psnr_db >= 50.0, "PSNR {:.2} dB is below 50 dB", c.psnr_db);
     assert!(
-        share <= 0.002,
+        c.far_apart_share() <= 0.002,
         "{:.3} % of the pixels differ by more than 1/255 (at most 0.2 % allowed)",
-        100.0 * share
+        100.0 * c.far_apart_share()
     );
 }

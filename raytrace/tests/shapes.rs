@@ -3,9 +3,12 @@
 use glam::{Vec2, Vec3};
 use proptest::prelude::*;
 use raytrace::aabb::{Aabb, Bounded};
+use raytrace::accel::AcceleratorKind;
 use raytrace::mesh::TriangleMesh;
+use raytrace::objects::Objects;
 use raytrace::plane::Plane;
 use raytrace::sphere::{Roots, Sphere};
+use raytrace::tracer::Object;
 use raytrace::triangle::Triangle;
 use raytrace::{Intersect, Ray};
 
@@ -173,24 +176,32 @@ fn a_ray_through_a_floor_has_the_hit_points_x_and_z_as_its_uv() {
 }
 
 #[test]
-fn the_bvh_finds_the_same_nearest_hit_as_testing_every_triangle() {
+fn every_scene_structure_finds_a_meshs_nearest_hit_as_testing_every_triangle_does() {
     // The teapot at N = 6: 32·2·36 = 2304 triangles, with vertex normals.
     let teapot = TriangleMesh::new(shading::teapot::teapot(6));
     let bounds = teapot.bounds();
     let eye = bounds.centre() + Vec3::new(0.5, 1.5, 6.0);
-    let mut hits = 0;
-    for j in 0..24 {
-        for i in 0..24 {
-            let target =
-                bounds.min + bounds.extent() * Vec3::new(i as f32 / 23.0, j as f32 / 23.0, 0.5);
-            let ray = Ray::new(eye, (target - eye).normalize());
-            let fast = teapot.intersect(&ray, 0.0, f32::INFINITY);
-            let slow = teapot.intersect_brute_force(&ray, 0.0, f32::INFINITY);
-            assert_eq!(fast, slow, "ray {i}, {j}");
-            hits += usize::from(fast.is_some());
+    for kind in AcceleratorKind::ALL {
+        let object = Object {
+            shape: Box::new(teapot.clone()),
+            material: Default::default(),
+            hook: None,
+        };
+        let objects = Objects::with_accelerator(vec![object], kind);
+        let mut hits = 0;
+        for j in 0..24 {
+            for i in 0..24 {
+                let target =
+                    bounds.min + bounds.extent() * Vec3::new(i as f32 / 23.0, j as f32 / 23.0, 0.5);
+                let ray = Ray::new(eye, (target - eye).normalize());
+                let fast = objects.closest_hit(&ray, 0.0, f32::INFINITY);
+                let slow = teapot.intersect(&ray, 0.0, f32::INFINITY);
+                assert_eq!(fast, slow.map(|hit| (hit, 0)), "{kind}: ray {i}, {j}");
+                hits += usize::from(slow.is_some());
+            }
         }
+        assert!(hits > 100, "only {hits} rays hit the teapot");
     }
-    assert!(hits > 100, "only {hits} rays hit the teapot");
 }
 
 #[test]

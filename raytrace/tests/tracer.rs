@@ -14,7 +14,7 @@ use raytrace::tracer::{AreaLight, Object, TraceSettings, Tracer, World};
 
 const SPHERES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
 
-fn object(shape: impl raytrace::Intersect + Send + Sync + 'static, material: Material) -> Object {
+fn object(shape: impl raytrace::objects::Shape + 'static, material: Material) -> Object {
     Object {
         shape: Box::new(shape),
         material,
@@ -38,7 +38,7 @@ fn glass() -> Material {
 fn glass_ball(max_depth: u32) -> Tracer {
     Tracer {
         world: World {
-            objects: vec![object(Sphere::new(Vec3::ZERO, 1.0), glass())],
+            objects: vec![object(Sphere::new(Vec3::ZERO, 1.0), glass())].into(),
             lights: Vec::new(),
             ambient_light: Vec3::ONE,
             background: Vec3::splat(0.5),
@@ -156,7 +156,8 @@ fn hall_of_mirrors(max_depth: u32, min_weight: f32) -> (Tracer, Ray) {
             objects: vec![
                 object(Plane::new(Vec3::ZERO, Vec3::Y), mirror),
                 object(Plane::new(Vec3::Y, Vec3::NEG_Y), mirror),
-            ],
+            ]
+            .into(),
             lights: vec![Light::Point {
                 position: Vec3::new(0.0, 0.5, 0.0),
                 intensity: Vec3::ONE,
@@ -226,7 +227,7 @@ fn the_ray_tree_of_a_pixel_is_written_as_json_and_read_back() {
 fn lit_floor(shadow_epsilon: f32) -> Tracer {
     Tracer {
         world: World {
-            objects: vec![object(Plane::new(Vec3::ZERO, Vec3::Y), Material::default())],
+            objects: vec![object(Plane::new(Vec3::ZERO, Vec3::Y), Material::default())].into(),
             lights: vec![Light::Point {
                 position: Vec3::new(0.3, 4.0, 0.2),
                 intensity: Vec3::ONE,
@@ -298,7 +299,8 @@ fn an_area_light_casts_an_umbra_a_penumbra_and_leaves_the_rest_lit() {
                     Sphere::new(Vec3::new(0.0, 2.0, 0.0), 1.0),
                     Material::default(),
                 ),
-            ],
+            ]
+            .into(),
             lights: panel.point_lights(),
             ambient_light: Vec3::ONE,
             background: Vec3::ZERO,

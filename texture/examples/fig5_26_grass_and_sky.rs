@@ -88,7 +88,7 @@ pub fn render(out_dir: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
     };
     let tracer = Tracer {
         world: World {
-            objects: vec![ground, clouds],
+            objects: vec![ground, clouds].into(),
             lights: vec![Light::Point {
                 position: Vec3::new(-300.0, 35.0, -100.0),
                 intensity: Color::new(1.0, 0.97, 0.9),

@@ -69,7 +69,8 @@ fn render_sphere(hook: Option<Box<dyn HitHook>>) -> Result<LinearImage, Box<dyn 
                 shape: Box::new(Sphere::new(Vec3::ZERO, 1.0)),
                 material: plastic(),
                 hook,
-            }],
+            }]
+            .into(),
             lights: vec![Light::Point {
                 position: Vec3::new(-4.0, 4.0, 6.0),
                 intensity: Vec3::ONE,

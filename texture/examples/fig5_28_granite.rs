@@ -93,7 +93,8 @@ fn render_sphere(hook: Box<dyn HitHook>) -> Result<LinearImage, Box<dyn Error>> 
                     ..Material::default()
                 },
                 hook: Some(hook),
-            }],
+            }]
+            .into(),
             lights: vec![Light::Point {
                 position: Vec3::new(-4.0, 4.0, 6.0),
                 intensity: Vec3::ONE,

@@ -184,7 +184,7 @@ impl RayScene {
     fn first_patch(&self, origin: DVec3, direction: DVec3, stats: &mut Stats) -> Option<usize> {
         let ray = Ray::new(origin.as_vec3(), direction.as_vec3());
         let hit = self.bvh.closest_hit(&ray, 0.0, f32::INFINITY, stats)?;
-        let id = self.patch_of[hit.triangle as usize] as usize;
+        let id = self.patch_of[hit.primitive as usize] as usize;
         (self.normals[id].dot(direction) < 0.0).then_some(id)
     }
 

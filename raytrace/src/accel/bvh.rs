@@ -1,10 +1,11 @@
 //! Bounding volume hierarchies of axis-aligned boxes: the median split and the surface area heuristic.
 //!
 //! A *bounding volume hierarchy* (BVH) is a binary tree of boxes over the
-//! triangles: the root's box holds them all, each interior node's two
-//! children hold a partition of its triangles, and a leaf holds a short run
-//! of triangles. A ray that misses a node's box skips its whole subtree.
-//! How the triangles are split decides how good the tree is:
+//! primitives (triangles, spheres, ...): the root's box holds them all, each
+//! interior node's two children hold a partition of its primitives, and a
+//! leaf holds a short run of primitives. A ray that misses a node's box
+//! skips its whole subtree. How the primitives are split decides how good
+//! the tree is:
 //!
 //! - [`Split::Median`]: split at the median centroid along the axis where the
 //!   centroids spread widest. Balanced, fast to build, blind to the
@@ -28,8 +29,8 @@
 //! one fetch. For the traversal each pair of siblings is then stored
 //! transposed, as one 64-byte `Pair`: per axis, one SIMD register holds
 //! both children's faces, so both boxes are slab-tested in a handful of
-//! vector instructions. Triangles are copied into leaf order, so a leaf's
-//! triangles are contiguous too.
+//! vector instructions. Primitives are copied into leaf order, so a leaf's
+//! primitives are contiguous too.
 //!
 //! Traversal ([`Bvh::closest_hit`]) is ordered: at an interior node both
 //! children's boxes are slab-tested, the nearer child is visited next and the
@@ -40,11 +41,11 @@
 //! bit-for-bit [`Triangle::intersect_watertight`] (a unit test checks it),
 //! so the hierarchy finds exactly the triangles brute force finds.
 
-use super::{Accelerator, PrimitiveHit, Stats};
+use super::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
 use crate::aabb::{Aabb, Bounded, gamma};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
-use glam::{DVec2, Vec3, Vec3A, Vec4, Vec4Swizzles};
+use glam::{Vec3, Vec3A, Vec4, Vec4Swizzles};
 
 /// How a node's triangles are split between its two children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,7 +81,7 @@ pub const SAH_TRAVERSAL_COST: f32 = 0.5;
 pub const MAX_SAH_DEPTH: usize = 64;
 
 /// The traversal stack's size: deeper than any tree the build makes (`MAX_SAH_DEPTH + 32`).
-const STACK_SIZE: usize = MAX_SAH_DEPTH + 40;
+pub(crate) const STACK_SIZE: usize = MAX_SAH_DEPTH + 40;
 
 /// The stack size used for trees at most this deep (nearly all): clearing 256 bytes per ray instead of 832 is measurably cheaper.
 const SHORT_STACK_SIZE: usize = 32;
@@ -348,7 +349,7 @@ fn widest_axis(e: Vec3) -> usize {
     }
 }
 
-/// A bounding volume hierarchy of axis-aligned boxes over triangles, flattened into 32-byte nodes.
+/// A bounding volume hierarchy of axis-aligned boxes over primitives (triangles by default), flattened into 32-byte nodes.
 ///
 /// ```
 /// use raytrace::accel::{Accelerator, Stats, bvh::{Bvh, Split}};
@@ -363,28 +364,28 @@ fn widest_axis(e: Vec3) -> usize {
 /// let bvh = Bvh::new(&triangles, Split::SurfaceAreaHeuristic);
 /// let mut stats = Stats::default();
 /// let hit = bvh.closest_hit(&Ray::new(Vec3::new(0.0, 0.0, 5.5), -Vec3::Z), 0.0, f32::INFINITY, &mut stats).unwrap();
-/// assert_eq!((hit.t, hit.triangle), (5.5, 0));
+/// assert_eq!((hit.t, hit.primitive), (5.5, 0));
 /// assert!(stats.primitive_tests < 20); // not 100
 /// ```
 #[doc(alias = "BVH")]
 #[doc(alias = "bounding volume hierarchy")]
 #[derive(Clone, Debug)]
-pub struct Bvh {
+pub struct Bvh<P = Triangle> {
     /// `pairs[p]`: the nodes `2p` and `2p + 1` (of the flattened hierarchy), as the traversal reads them.
     pairs: Vec<Pair>,
-    /// The triangles, in leaf order.
-    triangles: Vec<Triangle>,
-    /// `indices[k]`: the index (in the slice the tree was built from) of the `k`-th triangle in leaf order.
+    /// The primitives, in leaf order.
+    primitives: Vec<P>,
+    /// `indices[k]`: the index (in the slice the tree was built from) of the `k`-th primitive in leaf order.
     indices: Vec<u32>,
     split: Split,
     /// The most edges from the root to a leaf: the traversal stack never holds more entries.
     depth: usize,
 }
 
-impl Bvh {
-    /// Builds the hierarchy over `triangles` with the given split rule.
-    pub fn new(triangles: &[Triangle], split: Split) -> Bvh {
-        let bounds: Vec<Aabb> = triangles.iter().map(Bounded::bounds).collect();
+impl<P: Primitive> Bvh<P> {
+    /// Builds the hierarchy over `primitives` with the given split rule.
+    pub fn new(primitives: &[P], split: Split) -> Bvh<P> {
+        let bounds: Vec<Aabb> = primitives.iter().map(Bounded::bounds).collect();
         let Hierarchy { nodes, order } = build_hierarchy(&bounds, split);
         let depth = tree_depth(&nodes);
         Bvh {
@@ -392,7 +393,10 @@ impl Bvh {
                 .chunks_exact(2)
                 .map(|p| Pair::new(&p[0], &p[1]))
                 .collect(),
-            triangles: order.iter().map(|&t| triangles[t as usize]).collect(),
+            primitives: order
+                .iter()
+                .map(|&k| primitives[k as usize].clone())
+                .collect(),
             indices: order,
             split,
             depth,
@@ -400,14 +404,14 @@ impl Bvh {
     }
 
     /// The median-split tree ([`Split::Median`]).
-    pub fn median(triangles: &[Triangle]) -> Bvh {
-        Bvh::new(triangles, Split::Median)
+    pub fn median(primitives: &[P]) -> Bvh<P> {
+        Bvh::new(primitives, Split::Median)
     }
 
     /// The surface area heuristic's tree ([`Split::SurfaceAreaHeuristic`]).
     #[doc(alias = "SAH")]
-    pub fn sah(triangles: &[Triangle]) -> Bvh {
-        Bvh::new(triangles, Split::SurfaceAreaHeuristic)
+    pub fn sah(primitives: &[P]) -> Bvh<P> {
+        Bvh::new(primitives, Split::SurfaceAreaHeuristic)
     }
 
     /// The number of nodes (interior and leaves; the unused slot after the root not counted).
@@ -420,7 +424,7 @@ impl Bvh {
         self.nodes().filter(|n| n.count > 0).count()
     }
 
-    /// The box of all the triangles ([`Aabb::EMPTY`] for none).
+    /// The box of all the primitives ([`Aabb::EMPTY`] for none).
     pub fn bounds(&self) -> Aabb {
         self.pairs.first().map_or(Aabb::EMPTY, |p| p.bounds(0))
     }
@@ -472,13 +476,13 @@ impl Bvh {
         ray: &Ray,
         slabs: &SlabRay,
         t_min: f32,
-        mut t_max: f32,
+        t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
-        let watertight = WatertightRay::new(ray);
+        let prepared = PreparedRay::new(ray);
         let mut node_tests = 1;
         let mut primitive_tests = 0;
-        let mut nearest: Option<(usize, f32, Vec3)> = None;
+        let mut nearest = Nearest::new(t_max);
         // Farther children still to visit, with the t at which the ray enters their box.
         let mut stack = [(0u32, 0.0f32); STACK];
         let mut top = 0;
@@ -495,7 +499,7 @@ impl Bvh {
             if count == 0 {
                 let left = first as usize;
                 let [enter_a, enter_b] =
-                    slabs.enter_pair::<FINITE>(&self.pairs[left / 2], t_min, t_max);
+                    slabs.enter_pair::<FINITE>(&self.pairs[left / 2], t_min, nearest.box_limit());
                 node_tests += 2;
                 match (enter_a, enter_b) {
                     (Some(ta), Some(tb)) => {
@@ -523,10 +527,9 @@ impl Bvh {
             } else {
                 let run = first as usize..(first + count) as usize;
                 primitive_tests += u64::from(count);
-                for (k, triangle) in self.triangles[run.clone()].iter().enumerate() {
-                    if let Some((t, barycentric)) = watertight.intersect(triangle, t_min, t_max) {
-                        t_max = t;
-                        nearest = Some((run.start + k, t, barycentric));
+                for (k, primitive) in self.primitives[run.clone()].iter().enumerate() {
+                    if let Some(t) = primitive.intersect_t(&prepared, t_min, nearest.test_limit()) {
+                        nearest.offer(t, self.indices[run.start + k]);
                         if ANY {
                             // An occluder: count only the tests made so far.
                             primitive_tests -= (run.len() - k - 1) as u64;
@@ -534,7 +537,7 @@ impl Bvh {
                         }
                     }
                 }
-                if ANY && nearest.is_some() {
+                if ANY && nearest.hit().is_some() {
                     break;
                 }
             }
@@ -543,8 +546,8 @@ impl Bvh {
             while top > 0 {
                 top -= 1;
                 let (candidate, t_enter) = stack[top];
-                // Pushed before t_max shrank: skip the boxes now behind the nearest hit.
-                if t_enter <= t_max {
+                // Pushed before the nearest hit moved closer: skip the boxes now behind it.
+                if t_enter <= nearest.box_limit() {
                     next = Some(candidate as usize);
                     break;
                 }
@@ -556,15 +559,11 @@ impl Bvh {
         }
         stats.node_tests += node_tests;
         stats.primitive_tests += primitive_tests;
-        nearest.map(|(k, t, barycentric)| PrimitiveHit {
-            t,
-            triangle: self.indices[k],
-            barycentric,
-        })
+        nearest.hit()
     }
 }
 
-impl Accelerator for Bvh {
+impl<P: Primitive> Accelerator<P> for Bvh<P> {
     fn name(&self) -> String {
         match self.split {
             Split::Median => "bvh_median".into(),
@@ -588,7 +587,7 @@ impl Accelerator for Bvh {
 
     fn memory_bytes(&self) -> usize {
         self.pairs.len() * size_of::<Pair>()
-            + self.triangles.len() * size_of::<Triangle>()
+            + std::mem::size_of_val(self.primitives.as_slice())
             + self.indices.len() * size_of::<u32>()
     }
 }
@@ -723,88 +722,6 @@ impl SlabRay {
     }
 }
 
-/// The ray-dependent half of the watertight test (Woop, Benthin and Wald 2013), computed once per ray.
-///
-/// The axis `kz` along which `D` is largest, the two others `kx, ky` (swapped
-/// if `D_kz < 0`), and the shear `S = (D_kx/D_kz, D_ky/D_kz, 1/D_kz)`: the same
-/// numbers [`Triangle::intersect_watertight`] computes for every triangle.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct WatertightRay {
-    origin: Vec3,
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    s_x: f32,
-    s_y: f32,
-    s_z: f32,
-}
-
-impl WatertightRay {
-    pub(crate) fn new(ray: &Ray) -> WatertightRay {
-        let d = ray.direction;
-        let abs = d.abs();
-        let kz = if abs.x > abs.y && abs.x > abs.z {
-            0
-        } else if abs.y > abs.z {
-            1
-        } else {
-            2
-        };
-        let mut kx = (kz + 1) % 3;
-        let mut ky = (kx + 1) % 3;
-        if d[kz] < 0.0 {
-            std::mem::swap(&mut kx, &mut ky);
-        }
-        WatertightRay {
-            origin: ray.origin,
-            kx,
-            ky,
-            kz,
-            s_x: d[kx] / d[kz],
-            s_y: d[ky] / d[kz],
-            s_z: 1.0 / d[kz],
-        }
-    }
-
-    /// [`Triangle::intersect_watertight`] with the per-ray part hoisted: `(t, (b0, b1, b2))`, bit for bit the same.
-    #[inline(always)]
-    pub(crate) fn intersect(
-        &self,
-        triangle: &Triangle,
-        t_min: f32,
-        t_max: f32,
-    ) -> Option<(f32, Vec3)> {
-        let [a, b, c] = triangle.vertices.map(|v| (v - self.origin).to_array());
-        let (kx, ky, kz) = (self.kx, self.ky, self.kz);
-        let shear = |v: [f32; 3]| [v[kx] - self.s_x * v[kz], v[ky] - self.s_y * v[kz]];
-        let (a2, b2, c2) = (shear(a), shear(b), shear(c));
-        let mut u = c2[0] * b2[1] - c2[1] * b2[0];
-        let mut v = a2[0] * c2[1] - a2[1] * c2[0];
-        let mut w = b2[0] * a2[1] - b2[1] * a2[0];
-        if u == 0.0 || v == 0.0 || w == 0.0 {
-            let d = |p: [f32; 2]| DVec2::new(f64::from(p[0]), f64::from(p[1]));
-            let (a2, b2, c2) = (d(a2), d(b2), d(c2));
-            let edge = |p: DVec2, q: DVec2| (p.x * q.y - p.y * q.x) as f32;
-            u = edge(c2, b2);
-            v = edge(a2, c2);
-            w = edge(b2, a2);
-        }
-        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
-            return None;
-        }
-        let det = u + v + w;
-        if det == 0.0 {
-            return None;
-        }
-        let t_scaled = u * (self.s_z * a[kz]) + v * (self.s_z * b[kz]) + w * (self.s_z * c[kz]);
-        let t = t_scaled / det;
-        if !(t > t_min && t < t_max) {
-            return None;
-        }
-        Some((t, Vec3::new(u, v, w) / det))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -812,28 +729,6 @@ mod tests {
 
     fn random_point(rng: &mut SplitMix64, scale: f32) -> Vec3 {
         Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 2.0 * scale - scale
-    }
-
-    #[test]
-    fn the_hoisted_watertight_test_is_bit_for_bit_the_triangles_own() {
-        let mut rng = SplitMix64::new(7);
-        for _ in 0..20_000 {
-            let tri = Triangle::new(
-                random_point(&mut rng, 1.0),
-                random_point(&mut rng, 1.0),
-                random_point(&mut rng, 1.0),
-            );
-            let origin = random_point(&mut rng, 3.0);
-            let target = random_point(&mut rng, 0.5);
-            let ray = Ray::new(origin, (target - origin).normalize());
-            let expected = tri
-                .intersect_watertight(&ray, 0.0, f32::INFINITY)
-                .map(|h| (h.t.to_bits(), h.barycentric.to_array().map(f32::to_bits)));
-            let got = WatertightRay::new(&ray)
-                .intersect(&tri, 0.0, f32::INFINITY)
-                .map(|(t, b)| (t.to_bits(), b.to_array().map(f32::to_bits)));
-            assert_eq!(expected, got);
-        }
     }
 
     #[test]
@@ -923,7 +818,7 @@ mod tests {
             }
         }
         for node in bvh.nodes().filter(|n| n.count > 0) {
-            for tri in &bvh.triangles[node.first as usize..(node.first + node.count) as usize] {
+            for tri in &bvh.primitives[node.first as usize..(node.first + node.count) as usize] {
                 assert_eq!(node.bounds().union(tri.bounds()), node.bounds());
             }
         }

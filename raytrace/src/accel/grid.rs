@@ -1,7 +1,8 @@
 //! The uniform grid: space cut into equal cells, walked cell by cell along the ray (3D-DDA).
 //!
 //! The scene's bounding box is divided into `n_x × n_y × n_z` equal boxes,
-//! the *cells*, and each cell lists the triangles that overlap it. A ray
+//! the *cells*, and each cell lists the primitives (triangles, spheres) that
+//! overlap it. A ray
 //! visits the cells it passes through in order, front to back, with the
 //! 3D digital differential analyser of Amanatides and Woo (1987, "A fast
 //! voxel traversal algorithm for ray tracing"): from the current cell it
@@ -48,22 +49,22 @@
 //! Hierarchies (BVHs, kd-trees, octrees) adapt their cells to the geometry;
 //! the grid does not.
 
-use crate::aabb::{Aabb, Bounded};
-use crate::accel::{Accelerator, PrimitiveHit, Stats};
+use crate::aabb::Aabb;
+use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::{UVec3, Vec3};
 
-/// λ, the default number of cells per triangle, `4` (the brief's 3-5; Cleary and Wyvill, pbrt use similar).
+/// λ, the default number of cells per primitive, `4` (the brief's 3-5; Cleary and Wyvill, pbrt use similar).
 pub const DEFAULT_DENSITY: f32 = 4.0;
 
-/// The most cells along any axis, `1024`, so a huge triangle count cannot ask for gigabytes.
+/// The most cells along any axis, `1024`, so a huge primitive count cannot ask for gigabytes.
 pub const MAX_CELLS_PER_AXIS: u32 = 1024;
 
-/// How many triangle ids a ray's mailbox remembers, `32` (a power of two).
+/// How many primitive ids a ray's mailbox remembers, `32` (a power of two).
 pub const MAILBOX_SLOTS: usize = 32;
 
-/// Cells are enlarged by this fraction of their size on each side when triangles are put into them, `1e-3`.
+/// Cells are enlarged by this fraction of their size on each side when primitives are put into them, `1e-3`.
 ///
 /// A triangle that passes within rounding of a cell's wall or corner is
 /// listed in the cells on both sides, so the walk, whose steps at a corner
@@ -120,7 +121,11 @@ pub fn triangle_overlaps_box(vertices: &[Vec3; 3], centre: Vec3, half: Vec3) -> 
     true
 }
 
-/// A uniform grid of cells over the triangles, traversed by 3D-DDA with mailboxing.
+/// A uniform grid of cells over primitives (triangles by default), traversed by 3D-DDA with mailboxing.
+///
+/// Primitives go into the cells they overlap by [`Primitive::overlaps_box`]:
+/// for a triangle the separating-axis test [`triangle_overlaps_box`], for a
+/// sphere its distance to the cell.
 ///
 /// ```
 /// use raytrace::accel::{grid::UniformGrid, Accelerator, Stats};
@@ -137,9 +142,9 @@ pub fn triangle_overlaps_box(vertices: &[Vec3; 3], centre: Vec3, half: Vec3) -> 
 #[doc(alias = "Amanatides-Woo")]
 #[doc(alias = "voxel grid")]
 #[derive(Clone, Debug)]
-pub struct UniformGrid {
-    triangles: Vec<Triangle>,
-    /// The box the cells divide (the triangles' bounds).
+pub struct UniformGrid<P = Triangle> {
+    primitives: Vec<P>,
+    /// The box the cells divide (the primitives' bounds).
     bounds: Aabb,
     /// Cells per axis, `n_x, n_y, n_z`.
     resolution: UVec3,
@@ -147,13 +152,13 @@ pub struct UniformGrid {
     cell_size: Vec3,
     /// `1/cell_size`, 0 on a flat axis (every point falls in cell 0).
     inv_cell_size: Vec3,
-    /// Cell `c` (x fastest, then y, then z) lists `cell_triangles[cell_start[c]..cell_start[c + 1]]`.
+    /// Cell `c` (x fastest, then y, then z) lists `cell_primitives[cell_start[c]..cell_start[c + 1]]`.
     cell_start: Vec<u32>,
-    /// The triangle ids of all cells, one cell after the other.
-    cell_triangles: Vec<u32>,
+    /// The primitive ids of all cells, one cell after the other.
+    cell_primitives: Vec<u32>,
 }
 
-/// The ray's record of the triangles it has tested: a direct-mapped cache of ids (see the module doc).
+/// The ray's record of the primitives it has tested: a direct-mapped cache of ids (see the module doc).
 struct Mailbox {
     slots: [u32; MAILBOX_SLOTS],
 }
@@ -177,7 +182,7 @@ impl Mailbox {
     }
 }
 
-/// What the walk does with each cell: look at its triangles, given the `t` at which the ray leaves the cell.
+/// What the walk does with each cell: look at its primitives, given the `t` at which the ray leaves the cell.
 enum Visit {
     /// Go on to the next cell.
     Continue,
@@ -185,24 +190,24 @@ enum Visit {
     Stop,
 }
 
-impl UniformGrid {
+impl<P: Primitive> UniformGrid<P> {
     /// Builds a grid of about `λN` cells with λ = [`DEFAULT_DENSITY`].
-    pub fn new(triangles: &[Triangle]) -> UniformGrid {
-        UniformGrid::with_density(triangles, DEFAULT_DENSITY)
+    pub fn new(primitives: &[P]) -> UniformGrid<P> {
+        UniformGrid::with_density(primitives, DEFAULT_DENSITY)
     }
 
     /// Builds a grid of about `density · N` cells (λ = `density` > 0), shaped like the scene's box.
-    pub fn with_density(triangles: &[Triangle], density: f32) -> UniformGrid {
+    pub fn with_density(primitives: &[P], density: f32) -> UniformGrid<P> {
         debug_assert!(density > 0.0, "the grid needs a positive density");
-        let bounds = triangles
+        let bounds = primitives
             .iter()
             .fold(Aabb::EMPTY, |b, t| b.union(t.bounds()));
-        let resolution = if triangles.is_empty() {
+        let resolution = if primitives.is_empty() {
             UVec3::ONE
         } else {
-            grid_resolution(bounds.extent(), density * triangles.len() as f32)
+            grid_resolution(bounds.extent(), density * primitives.len() as f32)
         };
-        let extent = if triangles.is_empty() {
+        let extent = if primitives.is_empty() {
             Vec3::ZERO
         } else {
             bounds.extent()
@@ -211,30 +216,30 @@ impl UniformGrid {
         let inv_cell_size =
             Vec3::select(cell_size.cmpgt(Vec3::ZERO), cell_size.recip(), Vec3::ZERO);
         let mut grid = UniformGrid {
-            triangles: triangles.to_vec(),
+            primitives: primitives.to_vec(),
             bounds,
             resolution,
             cell_size,
             inv_cell_size,
             cell_start: Vec::new(),
-            cell_triangles: Vec::new(),
+            cell_primitives: Vec::new(),
         };
         grid.fill_cells();
         grid
     }
 
-    /// Puts every triangle into the cells it overlaps, as one array per cell (counting sort).
+    /// Puts every primitive into the cells it overlaps, as one array per cell (counting sort).
     fn fill_cells(&mut self) {
         let cell_count = self.cell_count();
-        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(self.triangles.len() * 2);
+        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(self.primitives.len() * 2);
         // Rounding pad, relative to the cell and to the coordinates' magnitude.
         let magnitude = self.bounds.min.abs().max(self.bounds.max.abs());
         let pad = CELL_PAD * self.cell_size + 1e-6 * magnitude;
-        for (id, triangle) in self.triangles.iter().enumerate() {
-            let b = triangle.bounds();
+        for (id, primitive) in self.primitives.iter().enumerate() {
+            let b = primitive.bounds();
             let lo = self.cell_of(b.min - pad);
             let hi = self.cell_of(b.max + pad);
-            self.insert(triangle, id as u32, lo, hi, pad, &mut pairs);
+            self.insert(primitive, id as u32, lo, hi, pad, &mut pairs);
         }
         let mut count = vec![0u32; cell_count + 1];
         for &(cell, _) in &pairs {
@@ -244,24 +249,24 @@ impl UniformGrid {
             count[c + 1] += count[c];
         }
         let mut next = count.clone();
-        let mut cell_triangles = vec![0u32; pairs.len()];
+        let mut cell_primitives = vec![0u32; pairs.len()];
         for &(cell, id) in &pairs {
             let slot = &mut next[cell as usize];
-            cell_triangles[*slot as usize] = id;
+            cell_primitives[*slot as usize] = id;
             *slot += 1;
         }
         self.cell_start = count;
-        self.cell_triangles = cell_triangles;
+        self.cell_primitives = cell_primitives;
     }
 
-    /// Adds `(cell, id)` for each cell of the block `lo..=hi` that the triangle overlaps.
+    /// Adds `(cell, id)` for each cell of the block `lo..=hi` that the primitive overlaps.
     ///
     /// The block is halved along its longest side until it is one cell,
-    /// and a half the triangle misses is dropped whole: a long thin
+    /// and a half the primitive misses is dropped whole: a long thin
     /// triangle costs about the cells it touches, not its bounding box's.
     fn insert(
         &self,
-        triangle: &Triangle,
+        primitive: &P,
         id: u32,
         lo: UVec3,
         hi: UVec3,
@@ -272,7 +277,7 @@ impl UniformGrid {
         let box_max = self.bounds.min + (hi + 1).as_vec3() * self.cell_size + pad;
         let centre = 0.5 * (box_min + box_max);
         let half = 0.5 * (box_max - box_min);
-        if !triangle_overlaps_box(&triangle.vertices, centre, half) {
+        if !primitive.overlaps_box(centre, half) {
             return;
         }
         let size = hi - lo;
@@ -292,8 +297,8 @@ impl UniformGrid {
         left_hi[axis] = mid;
         let mut right_lo = lo;
         right_lo[axis] = mid + 1;
-        self.insert(triangle, id, lo, left_hi, pad, pairs);
-        self.insert(triangle, id, right_lo, hi, pad, pairs);
+        self.insert(primitive, id, lo, left_hi, pad, pairs);
+        self.insert(primitive, id, right_lo, hi, pad, pairs);
     }
 
     /// The number of cells, `n_x·n_y·n_z`.
@@ -318,16 +323,16 @@ impl UniformGrid {
         (cell.z * self.resolution.y + cell.y) * self.resolution.x + cell.x
     }
 
-    /// The triangles listed in cell `index`.
+    /// The primitives listed in cell `index`.
     fn cell(&self, index: u32) -> &[u32] {
         let start = self.cell_start[index as usize] as usize;
         let end = self.cell_start[index as usize + 1] as usize;
-        &self.cell_triangles[start..end]
+        &self.cell_primitives[start..end]
     }
 
     /// Walks the cells the ray passes through within `(t_min, t_max)`, front to back (3D-DDA).
     ///
-    /// `visit(cell triangles, t_exit)` is called for each cell with the `t`
+    /// `visit(cell primitives, t_exit)` is called for each cell with the `t`
     /// at which the ray leaves it; it returns whether to go on. `t_max` is
     /// re-read through `limit` before each step, so a hit found ends the
     /// walk at the hit's cell.
@@ -339,7 +344,7 @@ impl UniformGrid {
         stats: &mut Stats,
         mut visit: impl FnMut(&[u32], f32, &mut Stats) -> Visit,
     ) {
-        if self.triangles.is_empty() {
+        if self.primitives.is_empty() {
             return;
         }
         let o = ray.origin;
@@ -418,7 +423,7 @@ fn grid_resolution(extent: Vec3, cells: f32) -> UVec3 {
     resolution
 }
 
-impl Accelerator for UniformGrid {
+impl<P: Primitive> Accelerator<P> for UniformGrid<P> {
     fn name(&self) -> String {
         "grid".into()
     }
@@ -430,37 +435,32 @@ impl Accelerator for UniformGrid {
         t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
+        let prepared = PreparedRay::new(ray);
         let mut mailbox = Mailbox::new();
-        let mut nearest: Option<PrimitiveHit> = None;
-        let mut t_far = t_max;
+        let mut nearest = Nearest::new(t_max);
         self.walk(ray, t_min, t_max, stats, |ids, t_exit, stats| {
             for &id in ids {
                 if mailbox.seen(id) {
                     continue;
                 }
                 stats.primitive_tests += 1;
-                if let Some(hit) =
-                    self.triangles[id as usize].intersect_watertight(ray, t_min, t_far)
-                {
-                    t_far = hit.t;
-                    nearest = Some(PrimitiveHit {
-                        t: hit.t,
-                        triangle: id,
-                        barycentric: hit.barycentric,
-                    });
+                let limit = nearest.test_limit();
+                if let Some(t) = self.primitives[id as usize].intersect_t(&prepared, t_min, limit) {
+                    nearest.offer(t, id);
                 }
             }
             // Only a hit inside the cells walked so far is surely the nearest.
-            if t_far <= t_exit {
+            if nearest.box_limit() <= t_exit {
                 Visit::Stop
             } else {
                 Visit::Continue
             }
         });
-        nearest
+        nearest.hit()
     }
 
     fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32, stats: &mut Stats) -> bool {
+        let prepared = PreparedRay::new(ray);
         let mut mailbox = Mailbox::new();
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, |ids, _, stats| {
@@ -469,8 +469,8 @@ impl Accelerator for UniformGrid {
                     continue;
                 }
                 stats.primitive_tests += 1;
-                if self.triangles[id as usize]
-                    .intersect_watertight(ray, t_min, t_max)
+                if self.primitives[id as usize]
+                    .intersect_t(&prepared, t_min, t_max)
                     .is_some()
                 {
                     found = true;
@@ -484,7 +484,8 @@ impl Accelerator for UniformGrid {
 
     fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.cell_start.as_slice())
-            + std::mem::size_of_val(self.cell_triangles.as_slice())
+            + std::mem::size_of_val(self.cell_primitives.as_slice())
+            + std::mem::size_of_val(self.primitives.as_slice())
             + std::mem::size_of::<Self>()
     }
 }
@@ -574,7 +575,7 @@ mod tests {
         let hit = grid
             .closest_hit(&ray, 0.0, f32::INFINITY, &mut stats)
             .unwrap();
-        assert_eq!(hit.triangle, 1);
+        assert_eq!(hit.primitive, 1);
         assert!((hit.t - 4.0).abs() < 1e-5);
     }
 }

@@ -21,14 +21,19 @@
 //! of each node changes, so the counted node tests show what the tighter
 //! volumes save, and what each test costs (`2N` planes instead of 6).
 //!
+//! A leaf's slabs come from its primitives' own extents along each direction
+//! ([`Primitive::slab`]): a triangle's three vertices, a sphere's centre ± its
+//! radius, or, for a primitive that says nothing more, the corners of its box.
+//!
 //! **Rounding.** For a diagonal direction `n·p` is a rounded sum, so a
 //! triangle's vertex could fall just outside its own node's slab, and a ray
 //! through that vertex miss the node. Every slab is therefore widened by a
-//! bound on the rounding error of `n·v` at build time (`γ₃·Σ|n_k·v_k|`) and
-//! of `n·O` per ray; the axis directions are exact and are not widened.
+//! bound on the rounding error of `n·v` at build time (`γ₃·Σ|n_k·v_k|`,
+//! [`project`]) and of `n·O` per ray; the axis directions are exact and are
+//! not widened.
 
-use super::bvh::{Hierarchy, Split, WatertightRay, build_hierarchy};
-use super::{Accelerator, PrimitiveHit, Stats};
+use super::bvh::{Hierarchy, STACK_SIZE, Split, build_hierarchy};
+use super::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats, project};
 use crate::aabb::{Bounded, gamma};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
@@ -61,30 +66,18 @@ pub type Kdop7 = KDopBvh<7>;
 /// 13 slabs (a 26-DOP): the axes, the cube diagonals and the 6 edge directions.
 pub type Kdop13 = KDopBvh<13>;
 
-/// `n·p` for a slab direction and a bound on its rounding error (0 for an axis).
-fn project(n: Vec3, p: Vec3) -> (f32, f32) {
-    let s = n.x * p.x + n.y * p.y + n.z * p.z;
-    let axis = n.cmpne(Vec3::ZERO).bitmask().count_ones() == 1;
-    let error = if axis {
-        0.0
-    } else {
-        gamma(3) * (n * p).abs().element_sum()
-    };
-    (s, error)
-}
-
-/// One node: the interval `[lo_i, hi_i]` of each slab, and two children or a run of triangles.
+/// One node: the interval `[lo_i, hi_i]` of each slab, and two children or a run of primitives.
 #[derive(Clone, Copy, Debug)]
 struct DopNode<const N: usize> {
     lo: [f32; N],
     hi: [f32; N],
-    /// First child (interior, `count == 0`) or first triangle in leaf order (leaf).
+    /// First child (interior, `count == 0`) or first primitive in leaf order (leaf).
     first: u32,
-    /// Number of triangles; 0 for an interior node.
+    /// Number of primitives; 0 for an interior node.
     count: u32,
 }
 
-/// A bounding volume hierarchy whose volumes are `N`-slab polytopes (k-DOPs, `k = 2N`), `1 ≤ N ≤ 13`.
+/// A bounding volume hierarchy whose volumes are `N`-slab polytopes (k-DOPs, `k = 2N`), `1 ≤ N ≤ 13`, over primitives (triangles by default).
 ///
 /// ```
 /// use raytrace::accel::{Accelerator, Stats, kdop::Kdop7};
@@ -102,21 +95,24 @@ struct DopNode<const N: usize> {
 #[doc(alias = "Kay-Kajiya")]
 #[doc(alias = "parallel 2n-hedra")]
 #[derive(Clone, Debug)]
-pub struct KDopBvh<const N: usize> {
+pub struct KDopBvh<const N: usize, P = Triangle> {
     nodes: Vec<DopNode<N>>,
-    /// The triangles, in leaf order.
-    triangles: Vec<Triangle>,
-    /// Index in the input slice of each triangle in leaf order.
+    /// The primitives, in leaf order.
+    primitives: Vec<P>,
+    /// Index in the input slice of each primitive in leaf order.
     indices: Vec<u32>,
 }
 
-impl<const N: usize> KDopBvh<N> {
-    /// The SAH tree over `triangles`, each node bounded by `N` slabs.
-    pub fn new(triangles: &[Triangle]) -> KDopBvh<N> {
+impl<const N: usize, P: Primitive> KDopBvh<N, P> {
+    /// The SAH tree over `primitives`, each node bounded by `N` slabs.
+    pub fn new(primitives: &[P]) -> KDopBvh<N, P> {
         const { assert!(N >= 1 && N <= 13, "1 to 13 slab directions") };
-        let bounds: Vec<_> = triangles.iter().map(Bounded::bounds).collect();
+        let bounds: Vec<_> = primitives.iter().map(Bounded::bounds).collect();
         let Hierarchy { nodes, order } = build_hierarchy(&bounds, Split::SurfaceAreaHeuristic);
-        let leaf_triangles: Vec<Triangle> = order.iter().map(|&t| triangles[t as usize]).collect();
+        let leaf_primitives: Vec<P> = order
+            .iter()
+            .map(|&k| primitives[k as usize].clone())
+            .collect();
         let empty = DopNode {
             lo: [f32::INFINITY; N],
             hi: [f32::NEG_INFINITY; N],
@@ -136,11 +132,11 @@ impl<const N: usize> KDopBvh<N> {
             };
             if node.count > 0 {
                 let run = node.first as usize..(node.first + node.count) as usize;
-                for p in leaf_triangles[run].iter().flat_map(|t| t.vertices) {
+                for primitive in &leaf_primitives[run] {
                     for (i, &n) in SLAB_DIRECTIONS[..N].iter().enumerate() {
-                        let (s, error) = project(n, p);
-                        dop.lo[i] = dop.lo[i].min(s - error);
-                        dop.hi[i] = dop.hi[i].max(s + error);
+                        let slab = primitive.slab(n);
+                        dop.lo[i] = dop.lo[i].min(slab.lo);
+                        dop.hi[i] = dop.hi[i].max(slab.hi);
                     }
                 }
             } else {
@@ -154,7 +150,7 @@ impl<const N: usize> KDopBvh<N> {
         }
         KDopBvh {
             nodes: dops,
-            triangles: leaf_triangles,
+            primitives: leaf_primitives,
             indices: order,
         }
     }
@@ -168,26 +164,29 @@ impl<const N: usize> KDopBvh<N> {
         &self,
         ray: &Ray,
         t_min: f32,
-        mut t_max: f32,
+        t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
         if self.nodes.is_empty() {
             return None;
         }
         let slabs = DopRay::<N>::new(ray);
-        let watertight = WatertightRay::new(ray);
+        let prepared = PreparedRay::new(ray);
         stats.node_tests += 1;
         slabs.enter(&self.nodes[0], t_min, t_max)?;
-        let mut nearest: Option<(usize, f32, Vec3)> = None;
-        let mut stack: Vec<(u32, f32)> = Vec::with_capacity(64);
+        let mut nearest = Nearest::new(t_max);
+        let mut found = false;
+        // A fixed array, not a `Vec`: no allocation per ray (the tree is never deeper than `STACK_SIZE`).
+        let mut stack = [(0u32, 0.0f32); STACK_SIZE];
+        let mut top = 0;
         let mut current = Some(0usize);
         while let Some(index) = current.take() {
             let node = &self.nodes[index];
             if node.count == 0 {
                 let left = node.first as usize;
                 stats.node_tests += 2;
-                let ta = slabs.enter(&self.nodes[left], t_min, t_max);
-                let tb = slabs.enter(&self.nodes[left + 1], t_min, t_max);
+                let ta = slabs.enter(&self.nodes[left], t_min, nearest.box_limit());
+                let tb = slabs.enter(&self.nodes[left + 1], t_min, nearest.box_limit());
                 match (ta, tb) {
                     (Some(ta), Some(tb)) => {
                         let (near, far) = if ta <= tb {
@@ -195,7 +194,8 @@ impl<const N: usize> KDopBvh<N> {
                         } else {
                             (left + 1, left)
                         };
-                        stack.push((far as u32, ta.max(tb)));
+                        stack[top] = (far as u32, ta.max(tb));
+                        top += 1;
                         current = Some(near);
                         continue;
                     }
@@ -213,34 +213,33 @@ impl<const N: usize> KDopBvh<N> {
                 let start = node.first as usize;
                 for k in start..start + node.count as usize {
                     stats.primitive_tests += 1;
-                    if let Some((t, b)) = watertight.intersect(&self.triangles[k], t_min, t_max) {
-                        t_max = t;
-                        nearest = Some((k, t, b));
+                    let limit = nearest.test_limit();
+                    if let Some(t) = self.primitives[k].intersect_t(&prepared, t_min, limit) {
+                        nearest.offer(t, self.indices[k]);
+                        found = true;
                         if ANY {
                             break;
                         }
                     }
                 }
-                if ANY && nearest.is_some() {
+                if ANY && found {
                     break;
                 }
             }
-            while let Some((candidate, t_enter)) = stack.pop() {
-                if t_enter <= t_max {
+            while top > 0 {
+                top -= 1;
+                let (candidate, t_enter) = stack[top];
+                if t_enter <= nearest.box_limit() {
                     current = Some(candidate as usize);
                     break;
                 }
             }
         }
-        nearest.map(|(k, t, barycentric)| PrimitiveHit {
-            t,
-            triangle: self.indices[k],
-            barycentric,
-        })
+        nearest.hit()
     }
 }
 
-impl<const N: usize> Accelerator for KDopBvh<N> {
+impl<const N: usize, P: Primitive> Accelerator<P> for KDopBvh<N, P> {
     fn name(&self) -> String {
         format!("kdop{N}")
     }
@@ -261,7 +260,7 @@ impl<const N: usize> Accelerator for KDopBvh<N> {
 
     fn memory_bytes(&self) -> usize {
         self.nodes.len() * size_of::<DopNode<N>>()
-            + self.triangles.len() * size_of::<Triangle>()
+            + std::mem::size_of_val(self.primitives.as_slice())
             + self.indices.len() * size_of::<u32>()
     }
 }

@@ -1,7 +1,8 @@
 //! The BSP tree of section 5.3.5 as a kd-tree: space cut by axis-aligned planes chosen by a cost model.
 //!
 //! A binary space partition cuts space in two by a plane, and each half
-//! again, down to leaves that list the triangles overlapping them. In a
+//! again, down to leaves that list the primitives (triangles, spheres)
+//! overlapping them. In a
 //! *kd-tree* the planes are perpendicular to an axis, so a node is an axis
 //! and a position, 8 bytes, and the cells are boxes. A triangle that
 //! straddles a plane goes into both halves.
@@ -37,7 +38,7 @@
 //! travelling in the plane may take either.
 
 use crate::aabb::{Aabb, Bounded, gamma};
-use crate::accel::{Accelerator, PrimitiveHit, Stats};
+use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 
@@ -117,16 +118,16 @@ impl KdNode {
 /// let tree = KdTree::new(&tris);
 /// let mut stats = Stats::default();
 /// let ray = Ray::new(Vec3::new(5.25, 0.25, 1.0), -Vec3::Z);
-/// assert_eq!(tree.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats).unwrap().triangle, 1);
+/// assert_eq!(tree.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats).unwrap().primitive, 1);
 /// ```
 #[doc(alias = "BSP tree")]
 #[doc(alias = "binary space partition")]
 #[derive(Clone, Debug)]
-pub struct KdTree {
-    triangles: Vec<Triangle>,
+pub struct KdTree<P = Triangle> {
+    primitives: Vec<P>,
     bounds: Aabb,
     nodes: Vec<KdNode>,
-    /// The triangle ids of all leaves, one leaf after the other.
+    /// The primitive ids of all leaves, one leaf after the other.
     indices: Vec<u32>,
 }
 
@@ -146,27 +147,27 @@ struct Split {
     cost: f32,
 }
 
-impl KdTree {
+impl<P: Primitive> KdTree<P> {
     /// Builds the tree with the default cost model, [`KdTreeConfig::default`].
-    pub fn new(triangles: &[Triangle]) -> KdTree {
-        KdTree::with_config(triangles, KdTreeConfig::default())
+    pub fn new(primitives: &[P]) -> KdTree<P> {
+        KdTree::with_config(primitives, KdTreeConfig::default())
     }
 
     /// Builds the tree with the given cost model.
-    pub fn with_config(triangles: &[Triangle], config: KdTreeConfig) -> KdTree {
-        let triangle_bounds: Vec<Aabb> = triangles.iter().map(Bounded::bounds).collect();
+    pub fn with_config(primitives: &[P], config: KdTreeConfig) -> KdTree<P> {
+        let triangle_bounds: Vec<Aabb> = primitives.iter().map(Bounded::bounds).collect();
         let bounds = triangle_bounds.iter().fold(Aabb::EMPTY, |b, &t| b.union(t));
         let mut builder = Builder {
             config,
             triangle_bounds: &triangle_bounds,
-            max_depth: max_depth(triangles.len()),
+            max_depth: max_depth(primitives.len()),
             nodes: Vec::new(),
             indices: Vec::new(),
         };
-        let all: Vec<u32> = (0..triangles.len() as u32).collect();
+        let all: Vec<u32> = (0..primitives.len() as u32).collect();
         builder.build(bounds, all, 0, 0);
         KdTree {
-            triangles: triangles.to_vec(),
+            primitives: primitives.to_vec(),
             bounds,
             nodes: builder.nodes,
             indices: builder.indices,
@@ -379,7 +380,7 @@ impl Builder<'_> {
     }
 }
 
-impl Accelerator for KdTree {
+impl<P: Primitive> Accelerator<P> for KdTree<P> {
     fn name(&self) -> String {
         "kdtree".into()
     }
@@ -391,32 +392,29 @@ impl Accelerator for KdTree {
         t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
-        let mut nearest = None;
+        let prepared = PreparedRay::new(ray);
+        let mut nearest = Nearest::new(t_max);
         self.walk(ray, t_min, t_max, stats, |ids, t_far, stats| {
             for &id in ids {
                 stats.primitive_tests += 1;
-                if let Some(hit) =
-                    self.triangles[id as usize].intersect_watertight(ray, t_min, *t_far)
-                {
-                    *t_far = hit.t;
-                    nearest = Some(PrimitiveHit {
-                        t: hit.t,
-                        triangle: id,
-                        barycentric: hit.barycentric,
-                    });
+                let limit = nearest.test_limit();
+                if let Some(t) = self.primitives[id as usize].intersect_t(&prepared, t_min, limit) {
+                    nearest.offer(t, id);
                 }
             }
+            *t_far = nearest.box_limit();
         });
-        nearest
+        nearest.hit()
     }
 
     fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32, stats: &mut Stats) -> bool {
+        let prepared = PreparedRay::new(ray);
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, |ids, t_far, stats| {
             for &id in ids {
                 stats.primitive_tests += 1;
-                if self.triangles[id as usize]
-                    .intersect_watertight(ray, t_min, t_max)
+                if self.primitives[id as usize]
+                    .intersect_t(&prepared, t_min, t_max)
                     .is_some()
                 {
                     found = true;
@@ -431,6 +429,7 @@ impl Accelerator for KdTree {
     fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.nodes.as_slice())
             + std::mem::size_of_val(self.indices.as_slice())
+            + std::mem::size_of_val(self.primitives.as_slice())
             + std::mem::size_of::<Self>()
     }
 }

@@ -1,7 +1,7 @@
-//! The octree: a cube cut into 8 equal cubes, and each of those again where it holds many triangles.
+//! The octree: a cube cut into 8 equal cubes, and each of those again where it holds many primitives.
 //!
 //! The root is the smallest cube around the scene. A cube that overlaps
-//! more than [`DEFAULT_MAX_LEAF`] triangles is cut at its centre into 8
+//! more than [`DEFAULT_MAX_LEAF`] primitives (triangles, spheres) is cut at its centre into 8
 //! children (its *octants*) until the leaves hold few triangles or the
 //! depth reaches [`max_depth`]. Unlike the grid, the cells are small only
 //! where the geometry is; unlike the kd-tree, the cuts are always at the
@@ -18,13 +18,14 @@
 //! hit with `t_hit ≤` the interval's end is the nearest. A ray parallel to
 //! a plane (`D_a = 0`) never crosses it and stays on its origin's side.
 //!
-//! Triangles go into the children they overlap ([`triangle_overlaps_box`],
+//! Primitives go into the children they overlap ([`Primitive::overlaps_box`],
+//! for a triangle [`triangle_overlaps_box`](crate::accel::grid::triangle_overlaps_box),
 //! on cubes padded by [`CELL_PAD`] of their size, so a ray within rounding
-//! of a plane finds the triangle on either side).
+//! of a plane finds the primitive on either side).
 
-use crate::aabb::{Aabb, Bounded};
-use crate::accel::grid::{CELL_PAD, triangle_overlaps_box};
-use crate::accel::{Accelerator, PrimitiveHit, Stats};
+use crate::aabb::Aabb;
+use crate::accel::grid::CELL_PAD;
+use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::Vec3;
@@ -70,8 +71,8 @@ const INTERIOR: u32 = u32::MAX;
 /// assert_eq!(octree.closest_hit(&ray, 0.0, f32::INFINITY, &mut stats).unwrap().t, 1.0);
 /// ```
 #[derive(Clone, Debug)]
-pub struct Octree {
-    triangles: Vec<Triangle>,
+pub struct Octree<P = Triangle> {
+    primitives: Vec<P>,
     /// The root cube's centre.
     centre: Vec3,
     /// The root cube's half edge.
@@ -91,18 +92,18 @@ struct Cube {
     t1: f32,
 }
 
-impl Octree {
-    /// Builds the octree with leaves of at most [`DEFAULT_MAX_LEAF`] triangles (or at [`max_depth`]).
-    pub fn new(triangles: &[Triangle]) -> Octree {
-        Octree::with_max_leaf(triangles, DEFAULT_MAX_LEAF)
+impl<P: Primitive> Octree<P> {
+    /// Builds the octree with leaves of at most [`DEFAULT_MAX_LEAF`] primitives (or at [`max_depth`]).
+    pub fn new(primitives: &[P]) -> Octree<P> {
+        Octree::with_max_leaf(primitives, DEFAULT_MAX_LEAF)
     }
 
-    /// Builds the octree, cutting every cube that overlaps more than `max_leaf` triangles.
-    pub fn with_max_leaf(triangles: &[Triangle], max_leaf: usize) -> Octree {
-        let bounds = triangles
+    /// Builds the octree, cutting every cube that overlaps more than `max_leaf` primitives.
+    pub fn with_max_leaf(primitives: &[P], max_leaf: usize) -> Octree<P> {
+        let bounds = primitives
             .iter()
             .fold(Aabb::EMPTY, |b, t| b.union(t.bounds()));
-        let (centre, half) = if triangles.is_empty() {
+        let (centre, half) = if primitives.is_empty() {
             (Vec3::ZERO, 0.0)
         } else {
             // A little larger than the box, so no triangle lies on the root's faces.
@@ -114,13 +115,13 @@ impl Octree {
             )
         };
         let mut octree = Octree {
-            triangles: triangles.to_vec(),
+            primitives: primitives.to_vec(),
             centre,
             half,
             nodes: vec![OctNode { first: 0, count: 0 }],
             indices: Vec::new(),
         };
-        let all: Vec<u32> = (0..triangles.len() as u32).collect();
+        let all: Vec<u32> = (0..primitives.len() as u32).collect();
         octree.build(
             0,
             centre,
@@ -128,7 +129,7 @@ impl Octree {
             all,
             0,
             max_leaf,
-            max_depth(triangles.len()),
+            max_depth(primitives.len()),
         );
         octree
     }
@@ -168,11 +169,7 @@ impl Octree {
                 .iter()
                 .copied()
                 .filter(|&id| {
-                    triangle_overlaps_box(
-                        &self.triangles[id as usize].vertices,
-                        child_centre,
-                        Vec3::splat(pad),
-                    )
+                    self.primitives[id as usize].overlaps_box(child_centre, Vec3::splat(pad))
                 })
                 .collect();
             self.build(
@@ -205,7 +202,7 @@ impl Octree {
         stats: &mut Stats,
         visit: &mut impl FnMut(&[u32], &mut f32, &mut Stats),
     ) {
-        if self.triangles.is_empty() {
+        if self.primitives.is_empty() {
             return;
         }
         let inv_d = ray.direction.recip();
@@ -307,7 +304,7 @@ fn child_centre(centre: Vec3, child_half: f32, octant: usize) -> Vec3 {
     centre + Vec3::new(sign(0), sign(1), sign(2))
 }
 
-impl Accelerator for Octree {
+impl<P: Primitive> Accelerator<P> for Octree<P> {
     fn name(&self) -> String {
         "octree".into()
     }
@@ -319,32 +316,29 @@ impl Accelerator for Octree {
         t_max: f32,
         stats: &mut Stats,
     ) -> Option<PrimitiveHit> {
-        let mut nearest = None;
+        let prepared = PreparedRay::new(ray);
+        let mut nearest = Nearest::new(t_max);
         self.walk(ray, t_min, t_max, stats, &mut |ids, t_far, stats| {
             for &id in ids {
                 stats.primitive_tests += 1;
-                if let Some(hit) =
-                    self.triangles[id as usize].intersect_watertight(ray, t_min, *t_far)
-                {
-                    *t_far = hit.t;
-                    nearest = Some(PrimitiveHit {
-                        t: hit.t,
-                        triangle: id,
-                        barycentric: hit.barycentric,
-                    });
+                let limit = nearest.test_limit();
+                if let Some(t) = self.primitives[id as usize].intersect_t(&prepared, t_min, limit) {
+                    nearest.offer(t, id);
                 }
             }
+            *t_far = nearest.box_limit();
         });
-        nearest
+        nearest.hit()
     }
 
     fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32, stats: &mut Stats) -> bool {
+        let prepared = PreparedRay::new(ray);
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, &mut |ids, t_far, stats| {
             for &id in ids {
                 stats.primitive_tests += 1;
-                if self.triangles[id as usize]
-                    .intersect_watertight(ray, t_min, t_max)
+                if self.primitives[id as usize]
+                    .intersect_t(&prepared, t_min, t_max)
                     .is_some()
                 {
                     found = true;
@@ -359,6 +353,7 @@ impl Accelerator for Octree {
     fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.nodes.as_slice())
             + std::mem::size_of_val(self.indices.as_slice())
+            + std::mem::size_of_val(self.primitives.as_slice())
             + std::mem::size_of::<Self>()
     }
 }
