@@ -185,7 +185,7 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), OutputError> {
     write_atomically(path, |w| w.write_all(text.as_bytes()))
 }
 
-/// Encodes a linear image to 8-bit sRGB: each channel clamped to `[0, 1]`, encoded, rounded.
+/// Encodes a linear image to 8-bit sRGB: each channel clamped to `[0, 1]`, encoded, rounded ([`srgb8`]).
 ///
 /// ```
 /// use lighting::output::{to_srgb8, LinearImage};
@@ -193,9 +193,56 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), OutputError> {
 /// assert_eq!(to_srgb8(&img).get_pixel(0, 0).0, [0, 118, 255]);
 /// ```
 pub fn to_srgb8(image: &LinearImage) -> image::RgbImage {
-    image::RgbImage::from_fn(image.width(), image.height(), |x, y| {
-        let p = image.get_pixel(x, y).0;
-        image::Rgb(p.map(|c| (srgb_encode(c) * 255.0).round() as u8))
+    let raw: Vec<u8> = image.as_raw().iter().map(|&c| srgb8(c)).collect();
+    image::RgbImage::from_raw(image.width(), image.height(), raw)
+        .expect("one byte per channel of every pixel")
+}
+
+/// The 8-bit sRGB code of a linear value, `round(255·srgb_encode(c))`, looked up in [`srgb8_steps`].
+///
+/// Why a table: `srgb_encode` calls `powf`, and encoding a 640×480 image
+/// called it 921,600 times, 12 % of the instructions of rendering
+/// `spheres.json` (callgrind: 130 M of 1,103 M in `write_png`). The code is
+/// a non-decreasing step function of `c`, so the 255 linear values at which
+/// it steps up fix it, and the code of `c` is the number of steps at or
+/// below it (a binary search, 8 comparisons). NaN and negative values give 0,
+/// values above 1 give 255, as `srgb_encode` clamps them.
+///
+/// ```
+/// use lighting::color::srgb_encode;
+/// use lighting::output::srgb8;
+/// for c in [0.0, 0.001, 0.18, 0.5, 0.999, 1.0, 7.0, -1.0] {
+///     assert_eq!(srgb8(c), (srgb_encode(c) * 255.0).round() as u8);
+/// }
+/// ```
+pub fn srgb8(c: f32) -> u8 {
+    srgb8_steps().partition_point(|&step| step <= c) as u8
+}
+
+/// `steps[k − 1]`: the smallest linear value whose 8-bit sRGB code is `k` or more, `k = 1..=255`.
+///
+/// Found once, by bisection over the bit patterns of the floats in `[0, 1]`
+/// (ordered as their values are) with `srgb_encode` itself, so the table
+/// reproduces its codes exactly (tested around every step).
+pub fn srgb8_steps() -> &'static [f32; 255] {
+    static STEPS: std::sync::OnceLock<[f32; 255]> = std::sync::OnceLock::new();
+    STEPS.get_or_init(|| {
+        let code = |bits: u32| (srgb_encode(f32::from_bits(bits)) * 255.0).round() as u32;
+        let mut steps = [0.0f32; 255];
+        for (k, step) in steps.iter_mut().enumerate() {
+            // The first bit pattern in [0, 1] whose code is above k.
+            let (mut lo, mut hi) = (0u32, 1.0f32.to_bits());
+            while lo < hi {
+                let mid = lo + (hi - lo) / 2;
+                if code(mid) > k as u32 {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
+            }
+            *step = f32::from_bits(lo);
+        }
+        steps
     })
 }
 
@@ -269,4 +316,39 @@ pub fn grid(images: &[LinearImage], columns: usize, gap: u32, background: [f32; 
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_srgb8_table_gives_srgb_encodes_codes_around_every_step_and_between() {
+        use crate::color::srgb_encode;
+        let exact = |c: f32| (srgb_encode(c) * 255.0).round() as u8;
+        for &step in super::srgb8_steps() {
+            for d in -2000i32..2000 {
+                let c = f32::from_bits(step.to_bits().wrapping_add_signed(d));
+                assert_eq!(super::srgb8(c), exact(c), "{c:e}");
+            }
+        }
+        let mut rng = crate::random::SplitMix64::new(255);
+        for _ in 0..200_000 {
+            let c = 1.2 * rng.next_f32() - 0.1;
+            assert_eq!(super::srgb8(c), exact(c), "{c:e}");
+        }
+        assert_eq!(
+            (super::srgb8(f32::NAN), super::srgb8(f32::INFINITY)),
+            (0, 255)
+        );
+    }
+
+    #[test]
+    #[ignore = "all 1.07e9 floats of [0, 1], about a minute with --release; issue 10"]
+    fn every_float_in_the_unit_interval_gets_srgb_encodes_code() {
+        use crate::color::srgb_encode;
+        let wrong = (0..=1.0f32.to_bits())
+            .map(f32::from_bits)
+            .filter(|&c| super::srgb8(c) != (srgb_encode(c) * 255.0).round() as u8)
+            .count();
+        assert_eq!(wrong, 0);
+    }
 }

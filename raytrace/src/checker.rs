@@ -24,6 +24,17 @@ use lighting::Color;
 /// assert!(is_even_cell([-0.5, -0.5, 0.2]));
 /// ```
 pub fn is_even_cell<const N: usize>(coords: [f64; N]) -> bool {
+    // Integer floors where they are exact (|x| < 2⁵²): `floor` and `rem_euclid` are
+    // calls into libm on x86-64's baseline SSE2, which has no rounding instruction;
+    // they were 4 % of rendering spheres.json (callgrind: 40 M of 1,103 M), the
+    // integer parity a few instructions. Same cells: a test compares both ways.
+    if coords.iter().all(|x| x.abs() < 4.5e15) {
+        let floor = |x: f64| {
+            let i = x as i64; // truncated towards zero
+            if (i as f64) > x { i - 1 } else { i }
+        };
+        return coords.iter().map(|&x| floor(x)).sum::<i64>() & 1 == 0;
+    }
     let k: f64 = coords.iter().map(|x| x.floor()).sum();
     k.rem_euclid(2.0) == 0.0
 }
@@ -90,6 +101,33 @@ impl HitHook for Checker {
         SurfaceAttributes {
             color: self.color_at(hit.point),
             ..base
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_integer_parity_finds_the_cells_floor_and_rem_euclid_find() {
+        let by_floats = |c: [f64; 3]| {
+            let k: f64 = c.iter().map(|x| x.floor()).sum();
+            k.rem_euclid(2.0) == 0.0
+        };
+        let mut rng = lighting::random::SplitMix64::new(3);
+        for _ in 0..100_000 {
+            let scale = [1.0, 10.0, 1e6, 1e14][rng.below(4) as usize];
+            let c = [0; 3].map(|_| (rng.next_f64() - 0.5) * 2.0 * scale);
+            assert_eq!(is_even_cell(c), by_floats(c), "{c:?}");
+        }
+        for c in [
+            [-0.0, 0.0, -1.0],
+            [-1e-300, 2.0, 3.0],
+            [1e300, 0.5, 0.5],
+            [f64::NAN, 0.0, 0.0],
+        ] {
+            assert_eq!(is_even_cell(c), by_floats(c), "{c:?}");
         }
     }
 }

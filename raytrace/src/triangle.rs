@@ -335,7 +335,7 @@ impl Primitive for Triangle {
     /// The watertight test with the ray's half computed once ([`WatertightRay`]).
     #[inline(always)]
     fn intersect_t(&self, ray: &PreparedRay, t_min: f32, t_max: f32) -> Option<f32> {
-        ray.watertight
+        ray.watertight()
             .intersect(self, t_min, t_max)
             .map(|hit| hit.t)
     }

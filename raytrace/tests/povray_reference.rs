@@ -1,4 +1,5 @@
-//! The external judge: `spheres.json` rendered by this crate against POV-Ray 3.7's rendering of it.
+//! The external judge: `spheres.json` rendered by this crate against POV-Ray 3.7's rendering of it,
+//! and the sphereflake against POV-Ray's render of our export.
 //!
 //! `tests/reference/spheres.png` is POV-Ray's image (640×480, one ray per
 //! pixel centre, 16-bit linear values); `assets/spheres.json` is the scene,
@@ -35,9 +36,9 @@
 //! The shading itself (Blinn-Phong, the weights, the recursion rules)
 //! matches POV-Ray to a 16-bit step everywhere else.
 
-use raytrace::povray::{compare, read_linear_png};
+use raytrace::povray::{compare, povray_installed, read_linear_png, render_with_povray, to_pov};
 use raytrace::render::RenderConfig;
-use raytrace::scene::Scene;
+use raytrace::scene::{Scene, SceneConfig, SceneFile};
 use std::path::Path;
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
@@ -81,4 +82,36 @@ fn spheres_json_matches_the_povray_reference_to_50_db() {
         "{:.3} % of the pixels differ by more than 1/255 (at most 0.2 % allowed)",
         100.0 * c.far_apart_share()
     );
+}
+
+/// The sphereflake (7,381 spheres and a floor) rendered by us and by POV-Ray from our export, at 160 × 120.
+#[test]
+fn the_sphereflake_matches_povrays_render_of_its_export_to_50_db() {
+    if !povray_installed() {
+        println!("skipped: povray is not installed (.ci/run installs it)");
+        return;
+    }
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/sphereflake.json");
+    let mut file = SceneFile::parse(&std::fs::read_to_string(&path).unwrap(), "sphereflake.json")
+        .expect("the bundled scene parses");
+    (file.image.width, file.image.height) = (160, 120);
+    let pov = to_pov(&file, path.parent().unwrap()).unwrap();
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("povray_reference");
+    let theirs = render_with_povray(&pov, 160, 120, &out, "sphereflake").expect("POV-Ray renders");
+    let scene = file
+        .build(
+            "sphereflake.json",
+            path.parent().unwrap(),
+            &SceneConfig::default(),
+        )
+        .unwrap();
+    let ours = scene.render(&RenderConfig::default()).image;
+    let c = compare(&ours, &theirs).unwrap();
+    println!(
+        "sphereflake against POV-Ray (160x120): PSNR {:.2} dB, {} of {} pixels more than 1/255 apart",
+        c.psnr_db, c.far_apart, c.pixels
+    );
+    // Measured: 53.4 dB, 71 of 19,200 pixels apart (at 640 × 480: 60.1 dB, 943 of 307,200): the
+    // silhouettes of the smallest spheres, where f32 and POV-Ray's f64 disagree on hit or miss.
+    assert!(c.psnr_db >= 50.0, "PSNR {:.2} dB is below 50 dB", c.psnr_db);
 }

@@ -1,6 +1,7 @@
 //! Scene files: a malformed or inconsistent scene is an error that names the field.
 
-use raytrace::scene::{Scene, SceneError, SceneFile};
+use raytrace::accel::AcceleratorKind;
+use raytrace::scene::{Scene, SceneConfig, SceneError, SceneFile};
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -188,7 +189,121 @@ fn documentation_keys_are_allowed_anywhere() {
     scene["objects"][1]["description"] = json!("the red one");
     scene["materials"]["glass"]["definition"] = json!("crown glass");
     scene["render"]["conventions"] = json!({"anything": 1});
-    assert!(load(&scene).is_ok());
+    // The README's newer two, at the top, in a light, in a texture and in a material.
+    scene["meaning"] = json!("three spheres on a checkered ground");
+    scene["lights"][0]["surface"] = json!("a point: no surface");
+    scene["objects"][0]["texture"]["meaning"] = json!({"k": "floor(x) + floor(z)"});
+    scene["materials"]["mirror"]["surface"] = json!("polished");
+    let documented = load(&scene).unwrap();
+    let plain = load(&spheres()).unwrap();
+    assert_eq!(documented.tracer.settings, plain.tracer.settings);
+    assert_eq!(documented.tracer.world.objects.len(), 4);
+    // A key that only looks like one is not documentation.
+    let mut typo = spheres();
+    typo["objects"][1]["surfaces"] = json!("shiny");
+    assert!(error_of(&typo).problem.contains("unknown field `surfaces`"));
+}
+
+/// The spheres scene with the Bezier teapot beside them, cut by `tessellation` (absent if `None`).
+fn with_a_teapot(tessellation: Option<Value>) -> Value {
+    let mut scene = spheres();
+    let mut teapot = json!({
+        "type": "bezier_patches", "file": "teapot.bpt", "material": "mirror",
+        "transform_to_world": {"matrix_rows": [[1, 0, 0], [0, 0, 1], [0, -1, 0]], "translation": [10, 0, 0]}
+    });
+    if let Some(t) = tessellation {
+        teapot["tessellation"] = t;
+    }
+    scene["objects"].as_array_mut().unwrap().push(teapot);
+    scene
+}
+
+#[test]
+fn bezier_patches_are_cut_into_2_to_the_u_steps_by_2_to_the_v_steps_sub_patches() {
+    for (tessellation, triangles) in [
+        (None, 32 * 2 * 16 * 16),
+        (Some(json!({"u_steps": 4, "v_steps": 4})), 32 * 2 * 16 * 16),
+        (Some(json!({"u_steps": 1, "v_steps": 3})), 32 * 2 * 2 * 8),
+        (Some(json!({"u_steps": 0, "v_steps": 0})), 32 * 2),
+    ] {
+        let scene = load(&with_a_teapot(tessellation.clone())).unwrap();
+        // Three spheres, then the teapot's triangles; the plane stays beside the structure.
+        assert_eq!(
+            scene.tracer.world.objects.primitive_count(),
+            3 + triangles,
+            "{tessellation:?}"
+        );
+    }
+    let e = error_of(&with_a_teapot(Some(json!({"u_steps": 9, "v_steps": 2}))));
+    assert_eq!(e.field, "objects[4].tessellation.u_steps");
+    let e = error_of(&with_a_teapot(Some(json!({"u_steps": 2}))));
+    assert_eq!(e.field, "objects[4]");
+    assert!(e.problem.contains("missing field `v_steps`"), "{e}");
+}
+
+#[test]
+fn the_povray_export_writes_the_triangles_the_tracer_traces() {
+    let scene = SceneFile::parse(
+        &with_a_teapot(Some(json!({"u_steps": 1, "v_steps": 2}))).to_string(),
+        "teapot.json",
+    )
+    .unwrap();
+    let pov = raytrace::povray::to_pov(&scene, Path::new(MODELS)).unwrap();
+    // 32 patches of 2 × 4 sub-patches: 32·8·2 = 512 triangles and 32·3·5 = 480 vertices.
+    assert!(
+        pov.contains("face_indices {\n    512,"),
+        "{}",
+        &pov[pov.len() - 500..]
+    );
+    assert!(pov.contains("vertex_vectors {\n    480,"));
+}
+
+#[test]
+fn the_accelerator_is_the_files_choice_or_the_default_and_an_unknown_name_is_an_error() {
+    assert_eq!(
+        load(&spheres()).unwrap().tracer.world.objects.accelerator(),
+        AcceleratorKind::BvhSah
+    );
+    let mut grid = spheres();
+    grid["render"]["accelerator"] = json!("grid");
+    let scene = load(&grid).unwrap();
+    assert_eq!(
+        scene.tracer.world.objects.accelerator(),
+        AcceleratorKind::Grid
+    );
+    // The reader's override (`render --accelerator`) wins over the file.
+    let file = SceneFile::parse(&grid.to_string(), "grid.json").unwrap();
+    let config = SceneConfig {
+        accelerator: Some(AcceleratorKind::Octree),
+    };
+    let overridden = file.build("grid.json", Path::new(MODELS), &config).unwrap();
+    assert_eq!(
+        overridden.tracer.world.objects.accelerator(),
+        AcceleratorKind::Octree
+    );
+
+    let mut unknown = spheres();
+    unknown["render"]["accelerator"] = json!("bsp");
+    let e = error_of(&unknown);
+    assert_eq!(e.field, "render");
+    assert!(e.problem.contains("unknown variant `bsp`"), "{e}");
+    assert!(e.problem.contains("bvh_sah"), "{e}");
+}
+
+#[test]
+fn the_sphereflake_scene_is_a_level_four_flake_of_7381_spheres_on_a_floor() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/sphereflake.json");
+    let scene = Scene::load(&path).unwrap();
+    let objects = &scene.tracer.world.objects;
+    assert_eq!(objects.len(), 2, "the floor and the flake");
+    assert_eq!(objects.primitive_count(), 7_381);
+    assert_eq!(scene.tracer.world.lights.len(), 2);
+    assert_eq!((scene.width, scene.height), (640, 480));
+    let mut deep = spheres();
+    deep["objects"].as_array_mut().unwrap().push(json!({
+        "type": "sphereflake", "center": [0, 1, 0], "radius": 1, "levels": 7, "material": "mirror"
+    }));
+    assert_eq!(error_of(&deep).field, "objects[4].levels");
 }
 
 #[test]

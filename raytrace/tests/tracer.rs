@@ -1,16 +1,21 @@
 //! Whitted's tracer: its three exits, refraction and total internal reflection, shadows,
-//! the ray tree's size against MAXDEPTH and THRESHOLD, and renders that do not depend on threads.
+//! the ray tree's size against MAXDEPTH and THRESHOLD, and renders that do not depend on
+//! threads or on the acceleration structure.
 
 use glam::Vec3;
 use lighting::{Light, Material};
 use raytrace::Ray;
+use raytrace::accel::AcceleratorKind;
 use raytrace::plane::Plane;
 use raytrace::ray_tree::{RayKind, RayNode};
 use raytrace::render::{RenderConfig, render};
 use raytrace::sampling::Sampler;
-use raytrace::scene::Scene;
+use raytrace::scene::{
+    ObjectSpec, Scene, SceneConfig, SceneFile, Supersampling, TessellationSpec, TransformSpec,
+};
 use raytrace::sphere::Sphere;
 use raytrace::tracer::{AreaLight, Object, TraceSettings, Tracer, World};
+use std::path::Path;
 
 const SPHERES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
 
@@ -396,5 +401,84 @@ fn the_spheres_scene_is_neither_black_nor_noisy() {
     let background = scene.tracer.world.background.to_array();
     for i in 0..64 {
         assert_eq!(image.get_pixel(i, 0).0, background);
+    }
+}
+
+/// A scene file of this crate's `assets` at `width × height`, one ray per pixel, with every change `edit` makes.
+fn small_scene(
+    file: &str,
+    width: u32,
+    height: u32,
+    edit: impl FnOnce(&mut SceneFile),
+) -> SceneFile {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut scene = SceneFile::parse(&text, file).unwrap();
+    scene.image.width = width;
+    scene.image.height = height;
+    scene.render.supersampling = Supersampling::None;
+    edit(&mut scene);
+    scene
+}
+
+#[test]
+fn every_accelerator_renders_the_same_image_bit_for_bit() {
+    let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shading/assets");
+    let teapot = |scene: &mut SceneFile| {
+        scene.objects.push(ObjectSpec::BezierPatches {
+            file: models.join("teapot.bpt"),
+            transform_to_world: TransformSpec {
+                matrix_rows: [[0.5, 0.0, 0.0], [0.0, 0.0, 0.5], [0.0, -0.5, 0.0]],
+                translation: Some([0.3, 0.0, 0.5]),
+            },
+            tessellation: Some(TessellationSpec {
+                u_steps: 2,
+                v_steps: 2,
+            }),
+            material: "mirror".into(),
+        });
+    };
+    let scenes = [
+        (
+            "spheres.json",
+            small_scene("spheres.json", 160, 120, |_| {}),
+        ),
+        (
+            "glass_and_mirror.json",
+            small_scene("glass_and_mirror.json", 100, 75, |_| {}),
+        ),
+        ("shadows.json", small_scene("shadows.json", 64, 48, |_| {})),
+        (
+            "sphereflake.json",
+            small_scene("sphereflake.json", 64, 48, |_| {}),
+        ),
+        (
+            "spheres.json with a teapot",
+            small_scene("spheres.json", 80, 60, teapot),
+        ),
+    ];
+    for (name, file) in scenes {
+        let render = |kind: AcceleratorKind| {
+            let config = SceneConfig {
+                accelerator: Some(kind),
+            };
+            let scene = file.build(name, Path::new("."), &config).unwrap();
+            assert_eq!(scene.tracer.world.objects.accelerator(), kind);
+            let image = scene.render(&RenderConfig::default()).image;
+            image
+                .as_raw()
+                .iter()
+                .map(|c| c.to_bits())
+                .collect::<Vec<u32>>()
+        };
+        let reference = render(AcceleratorKind::BruteForce);
+        for kind in &AcceleratorKind::ALL[1..] {
+            assert!(
+                render(*kind) == reference,
+                "{name}: {kind} renders another image than brute force"
+            );
+        }
     }
 }

@@ -97,22 +97,33 @@ impl std::ops::AddAssign for Stats {
 /// A structure builds one per query and hands it to every
 /// [`Primitive::intersect_t`]: the triangle test's axis permutation and
 /// shear ([`WatertightRay`]) are then computed once per ray instead of once
-/// per triangle (three divisions each).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// per triangle (three divisions each), and only if the ray meets a
+/// triangle at all: on `spheres.json` (no triangles) computing them for
+/// every query cost 4.6 % of the render's instructions (callgrind: 44 M of
+/// 954 M with brute force), which the lazy cell removes.
+#[derive(Clone, Debug)]
 pub struct PreparedRay {
     /// The ray itself.
     pub ray: Ray,
-    /// The per-ray half of the watertight triangle test.
-    pub watertight: WatertightRay,
+    /// The per-ray half of the watertight triangle test, computed on first use.
+    watertight: std::cell::OnceCell<WatertightRay>,
 }
 
 impl PreparedRay {
     /// Prepares `ray`.
+    #[inline(always)]
     pub fn new(ray: &Ray) -> PreparedRay {
         PreparedRay {
             ray: *ray,
-            watertight: WatertightRay::new(ray),
+            watertight: std::cell::OnceCell::new(),
         }
+    }
+
+    /// The per-ray half of the watertight triangle test ([`WatertightRay::new`]), computed the first time it is asked for.
+    #[inline(always)]
+    pub fn watertight(&self) -> &WatertightRay {
+        self.watertight
+            .get_or_init(|| WatertightRay::new(&self.ray))
     }
 }
 

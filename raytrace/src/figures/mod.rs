@@ -2,8 +2,10 @@
 
 use lighting::figure::Figure;
 
+pub mod chart_scene_scale;
+
 /// Every figure of the section, in chapter order.
-pub const ALL: &[Figure] = &[];
+pub const ALL: &[Figure] = &[chart_scene_scale::FIGURE];
 
 /// The crate's examples that are tools rather than figures.
 pub const TOOLS: &[&str] = &[];
