@@ -79,7 +79,12 @@ const HEIGHT: u32 = 120;
 
 /// Timed runs per point (the median is charted): more where one run is short.
 fn runs(objects: usize) -> usize {
-    if objects <= 1_000 { 7 } else { 3 }
+    match objects {
+        0..=100 => 15,
+        101..=1_000 => 9,
+        1_001..=10_000 => 5,
+        _ => 3,
+    }
 }
 
 /// `n` spheres that do not overlap, in the cube `[−2, 2] × [0.2, 4.2] × [−2, 2]`: one in each of `n` random cells of a `k × k × k` grid, `k = ⌈∛n⌉`.
@@ -189,36 +194,27 @@ fn view() -> ViewingTransform {
     ViewingTransform::new(&camera, WIDTH, HEIGHT).expect("the chart's camera is valid")
 }
 
-/// One measured point: the median render time (build included), the median build time, and the image.
-struct Point {
+/// One run: the render time (build included), the build time, and the image.
+struct Run {
     seconds: f64,
     build_seconds: f64,
     image: LinearImage,
 }
 
-/// Builds and renders the scene of `spheres` with `kind`, `runs` times, on one thread.
-fn measure(spheres: &[Sphere], kind: AcceleratorKind, runs: usize) -> Point {
-    let view = view();
+/// Builds and renders the scene of `spheres` with `kind` once, on one thread.
+fn run_once(spheres: &[Sphere], kind: AcceleratorKind, view: &ViewingTransform) -> Run {
     let config = RenderConfig {
         threads: Some(1),
         progress: false,
     };
-    let mut times = Vec::new();
-    let mut builds = Vec::new();
-    let mut image = None;
-    for _ in 0..runs {
-        let start = Instant::now();
-        let tracer = scene(spheres, kind);
-        let built = start.elapsed().as_secs_f64();
-        let rendered = crate::render::render(&tracer, &view, Sampler::Centre, &config);
-        times.push(start.elapsed().as_secs_f64());
-        builds.push(built);
-        image = Some(rendered.image);
-    }
-    Point {
-        seconds: median(&mut times),
-        build_seconds: median(&mut builds),
-        image: image.expect("at least one run"),
+    let start = Instant::now();
+    let tracer = scene(spheres, kind);
+    let build_seconds = start.elapsed().as_secs_f64();
+    let image = crate::render::render(&tracer, view, Sampler::Centre, &config).image;
+    Run {
+        seconds: start.elapsed().as_secs_f64(),
+        build_seconds,
+        image,
     }
 }
 
@@ -268,39 +264,51 @@ fn crossover(rows: &[Row], kind: AcceleratorKind) -> Option<usize> {
 /// Writes the chart and its CSV into `out_dir`.
 pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let mut rows = Vec::new();
+    let view = view();
     for &n in &OBJECT_COUNTS {
         let spheres = random_spheres(n, 2024);
+        let kinds: Vec<AcceleratorKind> = AcceleratorKind::ALL
+            .into_iter()
+            .filter(|&k| k != AcceleratorKind::BruteForce || n <= BRUTE_FORCE_CAP)
+            .collect();
+        // The runs go round the structures in turn, so that the machine's load,
+        // which drifts, weighs on all of them alike.
+        let mut seconds = vec![Vec::new(); kinds.len()];
+        let mut builds = vec![Vec::new(); kinds.len()];
         let mut reference: Option<LinearImage> = None;
-        for kind in AcceleratorKind::ALL {
-            if kind == AcceleratorKind::BruteForce && n > BRUTE_FORCE_CAP {
-                continue;
+        let mut errors = vec![0.0f64; kinds.len()];
+        for _ in 0..runs(n) {
+            for (k, &kind) in kinds.iter().enumerate() {
+                let run = run_once(&spheres, kind, &view);
+                seconds[k].push(run.seconds);
+                builds[k].push(run.build_seconds);
+                match &reference {
+                    Some(image) => errors[k] = errors[k].max(max_difference(&run.image, image)),
+                    None => reference = Some(run.image),
+                }
             }
-            let runs = runs(n);
-            let point = measure(&spheres, kind, runs);
-            let error = match &reference {
-                Some(image) => max_difference(&point.image, image),
-                None => 0.0,
-            };
-            if error != 0.0 {
-                return Err(
-                    format!("{kind} at {n} spheres: not brute force's image ({error})").into(),
-                );
+        }
+        for (k, &kind) in kinds.iter().enumerate() {
+            if errors[k] != 0.0 {
+                return Err(format!(
+                    "{kind} at {n} spheres: not {}'s image ({})",
+                    kinds[0], errors[k]
+                )
+                .into());
             }
-            if reference.is_none() {
-                reference = Some(point.image);
-            }
-            eprintln!(
-                "{n:>7} spheres, {kind:<11}: {:.4} s (build {:.4} s)",
-                point.seconds, point.build_seconds
-            );
-            rows.push(Row {
+            let row = Row {
                 kind,
                 objects: n,
-                error,
-                seconds: point.seconds,
-                build_seconds: point.build_seconds,
-                runs,
-            });
+                error: errors[k],
+                seconds: median(&mut seconds[k]),
+                build_seconds: median(&mut builds[k]),
+                runs: runs(n),
+            };
+            eprintln!(
+                "{n:>7} spheres, {kind:<11}: {:.4} s (build {:.4} s)",
+                row.seconds, row.build_seconds
+            );
+            rows.push(row);
         }
     }
 
