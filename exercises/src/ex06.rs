@@ -62,8 +62,8 @@ use shading::camera::Camera;
 /// A sphere and what it is made of.
 pub type Ball = (Sphere, Material);
 
-/// Hits closer than this along a ray are ignored (a ray does not start inside its own surface).
-pub const RAY_EPSILON: f32 = 1e-4;
+/// Hits closer than this along a ray are ignored (a ray does not start inside its own surface): the tracer's own.
+pub use raytrace::offset::RAY_EPSILON;
 
 /// The nearest hit of `ray` with `t > RAY_EPSILON` among `balls`, and the index of the ball hit.
 pub fn nearest_hit(ray: &Ray, balls: &[Ball]) -> Option<(Hit, usize)> {

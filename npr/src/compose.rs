@@ -39,13 +39,11 @@ pub fn cast_shadows(scene: &Scene, gbuffer: &GBuffer) -> Vec<bool> {
         .map(|s| {
             s.is_some_and(|s| {
                 s.normal.dot(scene.to_light) > 0.0
-                    && world
-                        .any_hit(
-                            &Ray::new(s.position + offset * s.normal, scene.to_light),
-                            0.0,
-                            f32::INFINITY,
-                        )
-                        .is_some()
+                    && world.any_hit(
+                        &Ray::new(s.position + offset * s.normal, scene.to_light),
+                        0.0,
+                        f32::INFINITY,
+                    )
             })
         })
         .collect()

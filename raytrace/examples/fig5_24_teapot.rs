@@ -7,8 +7,9 @@
 //! shading crate ([`shading::teapot::teapot`]) at 12 × 12 quads per patch
 //! (9 216 triangles, with the patches' exact normals at the vertices), scaled
 //! by one half, turned and set on the floor, and wrapped in a
-//! [`TriangleMesh`], whose bounding volume hierarchy lets each ray test a
-//! few dozen boxes and triangles instead of 9 216. The material is a glazed
+//! [`TriangleMesh`], whose triangles join the scene's bounding volume
+//! hierarchy, which lets each ray test a few dozen boxes and triangles
+//! instead of 9 216. The material is a glazed
 //! red ceramic: a sharp Blinn-Phong highlight and a mirror ray of weight
 //! ks = 0.2.
 //!

@@ -174,7 +174,8 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
                     material: glass,
                     hook: None,
                 },
-            ],
+            ]
+            .into(),
             lights: Vec::new(),
             ambient_light: Color::ONE,
             background: Color::ZERO,

@@ -42,11 +42,11 @@
 //! - **Speed.** A callback through a trait object costs an indirect call per
 //!   primitive test, which the compiler cannot inline; the generic code is
 //!   compiled once per primitive type, with the test inlined into the
-//!   traversal loop. `Bvh<Triangle>` is the same machine code as the
-//!   triangle-only hierarchy it replaced (primary rays on the bunny: 14.0 M
-//!   rays/s before, see `examples/primary_rays.rs` for after), and the
-//!   scene's two-variant enum costs a well-predicted branch per test, not a
-//!   call.
+//!   traversal loop, and the scene's two-variant enum costs a well-predicted
+//!   branch per test, not a call. `Bvh<Triangle>` runs 778 instructions per
+//!   primary ray of the bunny where the triangle-only hierarchy it replaced
+//!   ran 748 (callgrind, `examples/primary_rays.rs` at 512²: the tie rule and
+//!   the lazy shear below).
 //! - **Memory order.** A structure keeps its own copy of the primitives in
 //!   the order it visits them (a BVH's leaves are contiguous runs), instead
 //!   of jumping through an index into the scene's list for every test.

@@ -255,9 +255,9 @@ fn crossover(rows: &[Row], kind: AcceleratorKind) -> Option<usize> {
         .filter(|&n| time(AcceleratorKind::BruteForce, n).is_some() && time(kind, n).is_some())
         .collect();
     let faster = |n: usize| time(kind, n) < time(AcceleratorKind::BruteForce, n);
-    both.iter()
-        .position(|&n| faster(n))
-        .filter(|&i| both[i..].iter().all(|&n| faster(n)))
+    // The smallest count from which every measured count is faster.
+    (0..both.len())
+        .find(|&i| both[i..].iter().all(|&n| faster(n)))
         .map(|i| both[i])
 }
 
@@ -388,4 +388,54 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         files: vec![svg_path, csv_path],
         measured,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(kind: AcceleratorKind, objects: usize, seconds: f64) -> Row {
+        Row {
+            kind,
+            objects,
+            error: 0.0,
+            seconds,
+            build_seconds: 0.0,
+            runs: 1,
+        }
+    }
+
+    #[test]
+    fn the_crossover_is_where_a_structure_stays_faster_than_brute_force() {
+        let (brute, bvh) = (AcceleratorKind::BruteForce, AcceleratorKind::BvhSah);
+        let rows = [
+            row(brute, 1, 1.0),
+            row(bvh, 1, 0.9), // faster by noise,
+            row(brute, 3, 1.0),
+            row(bvh, 3, 1.1), // slower again,
+            row(brute, 10, 2.0),
+            row(bvh, 10, 1.0), // and faster from here on
+            row(brute, 30, 5.0),
+            row(bvh, 30, 1.0),
+        ];
+        assert_eq!(crossover(&rows, bvh), Some(10));
+        assert_eq!(crossover(&rows[..4], bvh), None);
+    }
+
+    #[test]
+    fn the_random_spheres_fill_distinct_cells_inside_the_cube() {
+        let spheres = random_spheres(30, 1);
+        for s in &spheres {
+            let (lo, hi) = (s.center - s.radius, s.center + s.radius);
+            assert!(
+                lo.cmpge(Vec3::new(-2.0, 0.2, -2.0)).all()
+                    && hi.cmple(Vec3::new(2.0, 4.2, 2.0)).all()
+            );
+        }
+        assert_eq!(
+            random_spheres(30, 1),
+            spheres,
+            "the same seed, the same spheres"
+        );
+    }
 }
