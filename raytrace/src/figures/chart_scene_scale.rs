@@ -14,13 +14,17 @@
 //! second panel). Brute force is charted up to [`BRUTE_FORCE_CAP`] objects:
 //! beyond, a run would take minutes.
 //!
-//! What to look for: brute force rises as `N` from the start; every
-//! structure is flat for small `N` (the time of the rays' other work),
-//! beats brute force from a few objects on, and at 100,000 spheres costs a
-//! few times what it costs at 100, while brute force at 10,000 is already
-//! a thousand times slower than the structures. The crossover points (the
-//! smallest `N` from which each structure is faster than brute force at
-//! every larger `N` charted) are stated in the caption from the run.
+//! What to look for: below about 10 objects every method costs the same
+//! (the rays' other work, the floor, the shading, the shadow rays, is all
+//! there is); from there brute force rises as `N`, while every structure
+//! stays within a few times its cost at one object up to 10,000 spheres,
+//! where brute force is about a hundred times slower. Beyond, the build
+//! (right panel, about `N log N`) is most of the render of this small image,
+//! and the structures that build fastest (the median BVH, the grid) pull
+//! ahead of the SAH BVH, which wins full renders (`render`, 640 × 480). The
+//! crossover points (the smallest `N` from which each structure is faster
+//! than brute force at every larger `N` charted) are stated in the caption
+//! from the run.
 //!
 //! Every structure renders the same image, bit for bit (the `error` column:
 //! the largest channel difference against brute force's image, or against
@@ -61,7 +65,7 @@ pub const FIGURE: Figure = Figure {
     caption: "Render time (build included, one thread, 160 x 120, ray casting with shadows) \
     against the number of objects, 1 to 100,000 non-overlapping spheres, log-log, for brute force \
     and every acceleration structure; right: the build alone. Brute force grows as N; the \
-    structures stay nearly flat, so a few objects already make them pay.",
+    structures stay nearly flat until their build, about N log N, dominates the small image.",
     render,
 };
 
