@@ -30,8 +30,8 @@ use raytrace::offset::{RAY_EPSILON, SHADOW_EPSILON};
 use raytrace::sphere::Sphere;
 use raytrace::sphereflake::sphereflake;
 use raytrace::triangle::Triangle;
-use shading::bench_scene::Up;
 use shading::mesh::Mesh;
+use shading::mesh::Up;
 
 // ---------------------------------------------------------------------------
 // Scenes and rays
