@@ -103,26 +103,10 @@ pub fn scene_path() -> PathBuf {
     assets.join("spheres.json")
 }
 
-/// How far apart two linear images are.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ImageComparison {
-    /// `10·log10(1 / MSE)` over every channel of every pixel, values clamped to [0, 1]
-    /// (infinite for identical images).
-    pub psnr_db: f64,
-    /// Pixels more than 1/255 apart in some channel.
-    pub far_apart: usize,
-    /// All pixels.
-    pub pixels: usize,
-}
+/// How far apart two linear images are: the judge's numbers, [`raytrace::povray::ImageComparison`].
+pub use raytrace::povray::ImageComparison;
 
-impl ImageComparison {
-    /// `far_apart / pixels`.
-    pub fn far_apart_share(&self) -> f64 {
-        self.far_apart as f64 / self.pixels as f64
-    }
-}
-
-/// Compares two images of the same size: PSNR and the pixels more than 1/255 apart.
+/// Compares two images of the same size: PSNR and the pixels more than 1/255 apart ([`raytrace::povray::compare`]).
 ///
 /// # Panics
 /// If the sizes differ.
@@ -138,25 +122,7 @@ impl ImageComparison {
 /// assert!((c.psnr_db - 27.78).abs() < 0.01); // MSE = 0.01 / 6
 /// ```
 pub fn compare(a: &LinearImage, b: &LinearImage) -> ImageComparison {
-    assert_eq!(a.dimensions(), b.dimensions(), "the images differ in size");
-    let (mut squared, mut far_apart) = (0.0f64, 0);
-    for (p, q) in a.pixels().zip(b.pixels()) {
-        let mut worst = 0.0f64;
-        for c in 0..3 {
-            let d = f64::from(p.0[c].clamp(0.0, 1.0)) - f64::from(q.0[c].clamp(0.0, 1.0));
-            squared += d * d;
-            worst = worst.max(d.abs());
-        }
-        if worst > 1.0 / 255.0 {
-            far_apart += 1;
-        }
-    }
-    let pixels = (a.width() * a.height()) as usize;
-    ImageComparison {
-        psnr_db: 10.0 * (3.0 * pixels as f64 / squared).log10(),
-        far_apart,
-        pixels,
-    }
+    raytrace::povray::compare(a, b).expect("the images differ in size")
 }
 
 /// Reads the scene file at `path` and sets its image size to `width × height`.

@@ -24,7 +24,7 @@ use crate::hit::{Hit, Intersect};
 use crate::objects::{ScenePrimitive, Shape, ShapePrimitives};
 use crate::ray::Ray;
 use crate::triangle::{Triangle, TriangleHit, WatertightRay};
-use glam::{DVec3, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 use shading::mesh::Mesh;
 use shading::teapot::BezierPatch;
 
@@ -154,44 +154,10 @@ impl Shape for TriangleMesh {
 /// assert_eq!(mesh.vertex_count(), 32 * 5 * 9);
 /// ```
 pub fn tessellate_patches(patches: &[BezierPatch], u_steps: u32, v_steps: u32) -> Mesh {
-    let (nu, nv) = (1u32 << u_steps, 1u32 << v_steps);
-    let (side_u, side_v) = (nu + 1, nv + 1);
-    let per_patch = (side_u * side_v) as usize;
-    let mut positions = Vec::with_capacity(per_patch * patches.len());
-    let mut normals = Vec::with_capacity(per_patch * patches.len());
-    let mut uvs = Vec::with_capacity(per_patch * patches.len());
-    let mut triangles = Vec::with_capacity(2 * (nu * nv) as usize * patches.len());
-    for (k, patch) in patches.iter().enumerate() {
-        let base = (k * per_patch) as u32;
-        for i in 0..side_u {
-            for j in 0..side_v {
-                let u = f64::from(i) / f64::from(nu);
-                let v = f64::from(j) / f64::from(nv);
-                positions.push(patch.point(u, v).as_vec3());
-                normals.push(patch.normal(u, v).unwrap_or(DVec3::ZERO).as_vec3());
-                uvs.push(Vec2::new(u as f32, v as f32));
-            }
-        }
-        let index = |i: u32, j: u32| base + i * side_v + j;
-        for i in 0..nu {
-            for j in 0..nv {
-                let (u0v0, u1v0, u1v1, u0v1) = (
-                    index(i, j),
-                    index(i + 1, j),
-                    index(i + 1, j + 1),
-                    index(i, j + 1),
-                );
-                triangles.push([u0v0, u0v1, u1v1]);
-                triangles.push([u0v0, u1v1, u1v0]);
-            }
-        }
-    }
-    Mesh {
-        positions,
-        normals: Some(normals),
-        uvs: Some(uvs),
-        triangles,
-    }
+    // shading's grid cuts each square (i, j) into [a, d, c] and [a, c, b] with a = (i, j),
+    // b = (i+1, j), c = (i+1, j+1), d = (i, j+1): with u along i, exactly (u0v0, u0v1, u1v1)
+    // and (u0v0, u1v1, u1v0).
+    shading::teapot::tessellate_grid(patches, 1 << u_steps, 1 << v_steps)
 }
 
 #[cfg(test)]

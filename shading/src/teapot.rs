@@ -342,29 +342,47 @@ pub fn teapot(n: u32) -> Mesh {
 /// A vertex of a patch that is degenerate inside too (no normal) gets a
 /// zero normal; never for the teapot. `n = 0` gives an empty mesh.
 pub fn tessellate(patches: &[BezierPatch], n: u32) -> Mesh {
-    if n == 0 {
+    tessellate_grid(patches, n, n)
+}
+
+/// [`tessellate`] with `n_u` squares along u and `n_v` along v: an `(n_u+1) × (n_v+1)` grid per patch.
+///
+/// Vertex `(i, j)` of patch `k` is at `u = i/n_u`, `v = j/n_v`, with index
+/// `k·(n_u+1)(n_v+1) + i·(n_v+1) + j`; the squares are cut as in
+/// [`tessellate`]. (The ray tracer's scene files cut patches this way,
+/// `2^u_steps × 2^v_steps`, as POV-Ray's `bicubic_patch` does.) `n_u = 0`
+/// or `n_v = 0` gives an empty mesh.
+///
+/// ```
+/// let patches = shading::teapot::teapot_patches();
+/// let mesh = shading::teapot::tessellate_grid(&patches, 2, 4);
+/// assert_eq!(mesh.triangle_count(), 32 * 2 * 2 * 4);
+/// assert_eq!(mesh.vertex_count(), 32 * 3 * 5);
+/// ```
+pub fn tessellate_grid(patches: &[BezierPatch], n_u: u32, n_v: u32) -> Mesh {
+    if n_u == 0 || n_v == 0 {
         return Mesh::default();
     }
-    let side = n + 1;
-    let per_patch = (side * side) as usize;
+    let (side_u, side_v) = (n_u + 1, n_v + 1);
+    let per_patch = (side_u * side_v) as usize;
     let mut positions = Vec::with_capacity(per_patch * patches.len());
     let mut normals = Vec::with_capacity(per_patch * patches.len());
     let mut uvs = Vec::with_capacity(per_patch * patches.len());
-    let mut triangles = Vec::with_capacity(2 * (n * n) as usize * patches.len());
+    let mut triangles = Vec::with_capacity(2 * (n_u * n_v) as usize * patches.len());
     for (k, patch) in patches.iter().enumerate() {
         let base = (k * per_patch) as u32;
-        for i in 0..side {
-            for j in 0..side {
-                let u = f64::from(i) / f64::from(n);
-                let v = f64::from(j) / f64::from(n);
+        for i in 0..side_u {
+            for j in 0..side_v {
+                let u = f64::from(i) / f64::from(n_u);
+                let v = f64::from(j) / f64::from(n_v);
                 positions.push(patch.point(u, v).as_vec3());
                 normals.push(patch.normal(u, v).unwrap_or(DVec3::ZERO).as_vec3());
                 uvs.push(Vec2::new(u as f32, v as f32));
             }
         }
-        let index = |i: u32, j: u32| base + i * side + j;
-        for i in 0..n {
-            for j in 0..n {
+        let index = |i: u32, j: u32| base + i * side_v + j;
+        for i in 0..n_u {
+            for j in 0..n_v {
                 let (a, b, c, d) = (
                     index(i, j),
                     index(i + 1, j),
