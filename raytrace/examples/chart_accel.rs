@@ -1,4 +1,4 @@
-//! Chart 5.3.5: what each acceleration structure costs to build and saves
+//! Chart 5.3.2: what each acceleration structure costs to build and saves
 //! per ray, from a thousand to a million triangles (section 5.3.5).
 //!
 //! For every structure of `raytrace::accel` (brute force only up to 16,384

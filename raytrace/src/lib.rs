@@ -17,7 +17,7 @@
 //! | [`mesh`] | a triangle mesh from `shading` as one shape; Bezier patches cut as POV-Ray's `bicubic_patch` | | |
 //! | [`sphereflake`] | Haines' sphereflake: 9 children a third the size, recursively (7,381 spheres at level 4) | | `render assets/sphereflake.json` |
 //! | [`offset`] | self-intersection: `SHADOW_EPSILON` and the origin offset scaled to the point's magnitude | | |
-//! | [`accel`] | 5.3.5: acceleration structures behind one trait, over any bounded primitive, checked against brute force | | Chart 5.3.5, `chart_scene_scale` |
+//! | [`accel`] | 5.3.5: acceleration structures behind one trait, over any bounded primitive, checked against brute force | | Chart 5.3.2, Chart 5.3.3 |
 //! | [`objects`] | the scene's objects as primitives of one acceleration structure, planes beside it | | |
 //! | [`camera`] | the viewing transform: eye, look-at, up, vertical field of view; the primary ray through a pixel | | |
 //! | [`tracer`] | Whitted's `RayTrace(R, ratio, depth)`: three exits, shadow rays, reflection, refraction, total internal reflection, area lights | (5.13)-(5.16) | |

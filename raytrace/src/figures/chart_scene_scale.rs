@@ -1,4 +1,4 @@
-//! Chart 5.3.6: the chapter's motivation for section 5.3.5, measured: render time against the number of objects.
+//! Chart 5.3.3: the chapter's motivation for section 5.3.5, measured: render time against the number of objects.
 //!
 //! Without help every ray tests every object, so a render costs time in
 //! proportion to the number of objects; with an acceleration structure it
@@ -61,7 +61,7 @@ use std::time::Instant;
 pub const FIGURE: Figure = Figure {
     section: "raytrace",
     name: "chart_scene_scale",
-    label: "Chart 5.3.6",
+    label: "Chart 5.3.3",
     caption: "Render time (build included, one thread, 160 x 120, ray casting with shadows) \
     against the number of objects, 1 to 100,000 non-overlapping spheres, log-log, for brute force \
     and every acceleration structure; right: the build alone. Brute force grows as N; the \
