@@ -90,34 +90,23 @@ use lighting::output::LinearImage;
 use raytrace::povray::{CameraForm, PovrayError, render_with_povray, to_pov_with};
 use raytrace::render::RenderConfig;
 use raytrace::scene::{SceneConfig, SceneError, SceneFile};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// The scene the exercise exports: `raytrace/assets/spheres.json`.
-pub const SCENE: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../raytrace/assets/spheres.json"
-);
-
-/// How far apart two linear images are.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ImageComparison {
-    /// `10·log10(1 / MSE)` over every channel of every pixel, values clamped to [0, 1]
-    /// (infinite for identical images).
-    pub psnr_db: f64,
-    /// Pixels more than 1/255 apart in some channel.
-    pub far_apart: usize,
-    /// All pixels.
-    pub pixels: usize,
+/// The scene the exercise exports: `raytrace/assets/spheres.json` of the
+/// workspace the program runs in, found at run time.
+///
+/// # Panics
+/// Outside the workspace, or if the file is missing: the exercise needs it.
+pub fn scene_path() -> PathBuf {
+    let assets =
+        lighting::output::assets_dir("raytrace").expect("raytrace/assets of the workspace");
+    assets.join("spheres.json")
 }
 
-impl ImageComparison {
-    /// `far_apart / pixels`.
-    pub fn far_apart_share(&self) -> f64 {
-        self.far_apart as f64 / self.pixels as f64
-    }
-}
+/// How far apart two linear images are: the judge's numbers, [`raytrace::povray::ImageComparison`].
+pub use raytrace::povray::ImageComparison;
 
-/// Compares two images of the same size: PSNR and the pixels more than 1/255 apart.
+/// Compares two images of the same size: PSNR and the pixels more than 1/255 apart ([`raytrace::povray::compare`]).
 ///
 /// # Panics
 /// If the sizes differ.
@@ -133,25 +122,7 @@ impl ImageComparison {
 /// assert!((c.psnr_db - 27.78).abs() < 0.01); // MSE = 0.01 / 6
 /// ```
 pub fn compare(a: &LinearImage, b: &LinearImage) -> ImageComparison {
-    assert_eq!(a.dimensions(), b.dimensions(), "the images differ in size");
-    let (mut squared, mut far_apart) = (0.0f64, 0);
-    for (p, q) in a.pixels().zip(b.pixels()) {
-        let mut worst = 0.0f64;
-        for c in 0..3 {
-            let d = f64::from(p.0[c].clamp(0.0, 1.0)) - f64::from(q.0[c].clamp(0.0, 1.0));
-            squared += d * d;
-            worst = worst.max(d.abs());
-        }
-        if worst > 1.0 / 255.0 {
-            far_apart += 1;
-        }
-    }
-    let pixels = (a.width() * a.height()) as usize;
-    ImageComparison {
-        psnr_db: 10.0 * (3.0 * pixels as f64 / squared).log10(),
-        far_apart,
-        pixels,
-    }
+    raytrace::povray::compare(a, b).expect("the images differ in size")
 }
 
 /// Reads the scene file at `path` and sets its image size to `width × height`.
@@ -217,7 +188,7 @@ pub fn spheres_against_povray(
     height: u32,
     form: CameraForm,
 ) -> Result<TwoRenders, PovrayError> {
-    let path = Path::new(SCENE);
+    let path = &scene_path();
     let scene = scene_at_size(path, width, height).expect("spheres.json parses");
     let base = path.parent().expect("the scene is in a folder");
     let pov = to_pov_with(&scene, base, form).expect("spheres.json exports");
@@ -233,7 +204,7 @@ mod tests {
     use raytrace::povray::{povray_installed, to_pov};
 
     fn spheres_pov() -> String {
-        let path = Path::new(SCENE);
+        let path = &scene_path();
         let scene = scene_at_size(path, 160, 120).unwrap();
         to_pov(&scene, path.parent().unwrap()).unwrap()
     }
@@ -317,7 +288,7 @@ mod tests {
             .find("// objects[3]'s shadow")
             .expect("the glass's twin");
         let naive = pov[..start].replace("  no_shadow\n", "");
-        let path = Path::new(SCENE);
+        let path = &scene_path();
         let scene = scene_at_size(path, 160, 120).unwrap();
         let dir = lighting::output::out_dir("exercises")
             .expect("out/ of the workspace")

@@ -37,8 +37,8 @@ use raytrace::accel::primary_rays::{
 };
 use raytrace::accel::{Accelerator, BruteForce, PrimitiveHit, Stats};
 use raytrace::triangle::Triangle;
-use shading::bench_scene::Up;
 use shading::mesh::Mesh;
+use shading::mesh::Up;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -316,8 +316,7 @@ impl Accelerator for CrateBvh {
                 *t_max = hit.t;
                 nearest = Some(PrimitiveHit {
                     t: hit.t,
-                    triangle: shape.index,
-                    barycentric: hit.barycentric,
+                    primitive: shape.index,
                 });
             }
         };
