@@ -91,7 +91,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let cube = CubeMap::render(&scene, ball.centre, size, 0.25 * distance, 4.0 * distance);
         let (image, seconds) = timed(|| view.shade(&scene, &cube));
         let e = rms(&lighting::output::to_srgb8(&image), &traced, Some(&mask));
-        rows.push(Measurement::new("cube map", &size.to_string(), e, seconds));
+        rows.push(Measurement::new("cube map", size.to_string(), e, seconds));
         if size == 256 {
             let sphere =
                 SphereMap::from_cube_map(&cube, camera.look_at - camera.look_from, 2 * size);
@@ -136,7 +136,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let e = rms(&lighting::output::to_srgb8(&image), &truth, None);
         rows.push(Measurement::new(
             "panorama re-projected",
-            &width.to_string(),
+            width.to_string(),
             e,
             seconds,
         ));
@@ -154,7 +154,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let e = rms(&lighting::output::to_srgb8(&i.image), &truth, None);
         rows.push(Measurement::new(
             "view interpolated",
-            &baseline.to_string(),
+            baseline.to_string(),
             e,
             seconds,
         ));
