@@ -215,50 +215,41 @@ pub fn culling() -> Vec<Technique> {
         frustum_culling: true,
         ..back
     };
-    let (i_none, r_none) = draw(scene, &camera, &none, Occlusion::Off);
-    let (i_back, r_back) = draw(scene, &camera, &back, Occlusion::Off);
-    let (i_both, r_both) = draw(scene, &camera, &both, Occlusion::Off);
     let pvs = housing.build_pvs_for(&PvsSettings::default(), &[camera.look_from]);
-    let (i_pvs, r_pvs) = draw(scene, &camera, &both, Occlusion::Pvs(&pvs));
-    let (i_hz, r_hz) = draw(
+    let none = draw(scene, &camera, &none, Occlusion::Off);
+    let back = draw(scene, &camera, &back, Occlusion::Off);
+    let frustum = draw(scene, &camera, &both, Occlusion::Off);
+    let pvs = draw(scene, &camera, &both, Occlusion::Pvs(&pvs));
+    let hz = draw(
         scene,
         &camera,
         &both,
         Occlusion::HierarchicalZ(&housing.occluders),
     );
+    // One technique: `with` against `without`, counted by triangles drawn or objects sent.
+    let cut = |name,
+               objects: bool,
+               without: &(image::RgbImage, FrameReport),
+               with: &(image::RgbImage, FrameReport)| {
+        let count = |r: &FrameReport| if objects { r.objects_drawn() } else { r.triangles_drawn() } as f64;
+        Technique {
+            name,
+            side: Side::Visibility,
+            unit: if objects {
+                "objects sent"
+            } else {
+                "triangles drawn"
+            },
+            before: count(&without.1),
+            after: count(&with.1),
+            psnr_db: psnr(&with.0, &without.0, None),
+        }
+    };
     vec![
-        Technique {
-            name: "back-face culling",
-            side: Side::Visibility,
-            unit: "triangles drawn",
-            before: r_none.triangles_drawn() as f64,
-            after: r_back.triangles_drawn() as f64,
-            psnr_db: psnr(&i_back, &i_none, None),
-        },
-        Technique {
-            name: "view-frustum culling",
-            side: Side::Visibility,
-            unit: "objects sent",
-            before: r_back.objects_drawn() as f64,
-            after: r_both.objects_drawn() as f64,
-            psnr_db: psnr(&i_both, &i_back, None),
-        },
-        Technique {
-            name: "potentially visible sets",
-            side: Side::Visibility,
-            unit: "triangles drawn",
-            before: r_both.triangles_drawn() as f64,
-            after: r_pvs.triangles_drawn() as f64,
-            psnr_db: psnr(&i_pvs, &i_both, None),
-        },
-        Technique {
-            name: "hierarchical z-buffer",
-            side: Side::Visibility,
-            unit: "triangles drawn",
-            before: r_both.triangles_drawn() as f64,
-            after: r_hz.triangles_drawn() as f64,
-            psnr_db: psnr(&i_hz, &i_both, None),
-        },
+        cut("back-face culling", false, &none, &back),
+        cut("view-frustum culling", true, &back, &frustum),
+        cut("potentially visible sets", false, &frustum, &pvs),
+        cut("hierarchical z-buffer", false, &frustum, &hz),
     ]
 }
 

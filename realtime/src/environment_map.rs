@@ -97,8 +97,8 @@ fn cube_coordinates(direction: Vec3, size: u32) -> (usize, f32, f32) {
     (f, (x + 1.0) * 0.5 * n, (1.0 - y) * 0.5 * n)
 }
 
-/// Bilinear interpolation of a `size × size` image at continuous coordinates `(u, v)` (texel centres at `i + 0.5`), clamped at the edges.
-fn bilinear(texels: &[Vec3], width: u32, height: u32, u: f32, v: f32) -> Vec3 {
+/// Bilinear interpolation of a `width × height` image at continuous coordinates `(u, v)` (texel centres at `i + 0.5`), clamped at the edges.
+pub(crate) fn bilinear(texels: &[Vec3], width: u32, height: u32, u: f32, v: f32) -> Vec3 {
     let (x, y) = (u - 0.5, v - 0.5);
     let (x0, y0) = (x.floor(), y.floor());
     let (fx, fy) = (x - x0, y - y0);

@@ -271,17 +271,7 @@ impl Panorama {
 fn sample_view(camera: &Camera, color: &[Vec3], width: u32, height: u32, direction: Vec3) -> Vec3 {
     let p = camera.view_projection() * (camera.look_from + direction).extend(1.0);
     let screen = Viewport::new(width, height).to_screen(p.truncate() / p.w);
-    let (x, y) = (screen.x - 0.5, screen.y - 0.5);
-    let (x0, y0) = (x.floor(), y.floor());
-    let (fx, fy) = (x - x0, y - y0);
-    let at = |i: f32, j: f32| {
-        let i = i.clamp(0.0, (width - 1) as f32) as u32;
-        let j = j.clamp(0.0, (height - 1) as f32) as u32;
-        color[(j * width + i) as usize]
-    };
-    let top = at(x0, y0).lerp(at(x0 + 1.0, y0), fx);
-    let bottom = at(x0, y0 + 1.0).lerp(at(x0 + 1.0, y0 + 1.0), fx);
-    top.lerp(bottom, fy)
+    crate::environment_map::bilinear(color, width, height, screen.x, screen.y)
 }
 
 /// A hot spot on a node's panorama: a window of azimuths and heights that links to another node.

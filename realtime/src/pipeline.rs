@@ -578,6 +578,16 @@ pub fn render_with(
         };
         draws.push((k, level));
     }
+    // Stage 2's work for one (object, level); the hierarchical z-buffer's depth pass uses it too.
+    let transform = |draw| {
+        transform_object(
+            scene,
+            draw,
+            &view_projection,
+            eye,
+            settings.back_face_culling,
+        )
+    };
     if let Occlusion::HierarchicalZ(occluders) = occlusion {
         let before = draws.len();
         draws = crate::hierarchical_z::cull(
@@ -585,16 +595,7 @@ pub fn render_with(
             &draws,
             occluders,
             &view_projection,
-            |draw| {
-                transform_object(
-                    scene,
-                    draw,
-                    &view_projection,
-                    eye,
-                    settings.back_face_culling,
-                )
-                .0
-            },
+            |draw| transform(draw).0,
             frame,
         );
         c1.culled_occluded += before - draws.len();
@@ -612,18 +613,7 @@ pub fn render_with(
 
     // (2) Viewing transform: vertices to clip space, culling.
     let start = Instant::now();
-    let parts: Vec<(Part, usize, usize)> = draws
-        .par_iter()
-        .map(|&draw| {
-            transform_object(
-                scene,
-                draw,
-                &view_projection,
-                eye,
-                settings.back_face_culling,
-            )
-        })
-        .collect();
+    let parts: Vec<(Part, usize, usize)> = draws.par_iter().map(|&draw| transform(draw)).collect();
     frame.vertices.clear();
     frame.triangles.clear();
     frame.triangle_colors.clear();

@@ -128,7 +128,7 @@ impl Scene {
 /// use shading::mesh::Bounds;
 /// use glam::{Mat4, Vec3};
 /// let unit = Bounds { min: Vec3::ZERO, max: Vec3::ONE };
-/// let b = world_bounds(&unit, &Mat4::from_translation(Vec3::X) * Mat4::from_scale(Vec3::new(2.0, 1.0, 1.0)));
+/// let b = world_bounds(&unit, &(Mat4::from_translation(Vec3::X) * Mat4::from_scale(Vec3::new(2.0, 1.0, 1.0))));
 /// assert_eq!((b.min, b.max), (Vec3::X, Vec3::new(3.0, 1.0, 1.0)));
 /// ```
 pub fn world_bounds(bounds: &Bounds, transform: &Mat4) -> Bounds {
