@@ -28,7 +28,7 @@
 //! polygon (exact for a differential receiver, bounded by 1, finite for
 //! patches that share an edge), zero when the source faces away from that
 //! centre ([`Hierarchy::estimate`]). The link itself carries the mean of the
-//! same formula over [`LINK_QUADRATURE`]² points of the receiver: the centre
+//! same formula over [`LINK_QUADRATURE`]² Gauss-Legendre points of the receiver: the centre
 //! alone overestimates F for nearby pairs, and on the empty cube the light
 //! then grows by up to 35 % instead of being conserved. **Visibility** is
 //! off by default: the estimate is then unoccluded, which is exact for a
@@ -57,9 +57,31 @@ use raytrace::accel::{Accelerator, Stats};
 use raytrace::ray::Ray;
 use raytrace::triangle::Triangle;
 
-/// The receiver points along each side at which a link's form factor is averaged
-/// (a grid of `LINK_QUADRATURE²` cell centres on the receiver).
+/// The receiver points along each side at which a link's form factor is averaged: a grid of
+/// `LINK_QUADRATURE²` Gauss-Legendre points on the receiver ([`GAUSS_LEGENDRE`]).
 pub const LINK_QUADRATURE: usize = 3;
+
+/// The Gauss-Legendre rule of [`LINK_QUADRATURE`] points on [0, 1]: `(node, weight)`, the weights
+/// summing to 1; exact for polynomials up to degree 5.
+///
+/// The midpoint rule at the centres of three cells is exact only up to
+/// degree 1. That is enough for the mean of a smooth form factor, but not
+/// for the couplings of [`crate::wavelet`]'s linear basis, where a linear
+/// basis function multiplies the integrand: their slopes came out a ninth
+/// too small, and the linear basis converged at first order instead of
+/// second (`tests/wavelet.rs`).
+///
+/// ```
+/// use radiosity::hierarchical::GAUSS_LEGENDRE;
+/// // ∫_0^1 s⁵ ds = 1/6, exactly.
+/// let sum: f64 = GAUSS_LEGENDRE.iter().map(|(s, w)| w * s.powi(5)).sum();
+/// assert!((sum - 1.0 / 6.0).abs() < 1e-15);
+/// ```
+pub const GAUSS_LEGENDRE: [(f64, f64); LINK_QUADRATURE] = [
+    (0.112_701_665_379_258_31, 5.0 / 18.0),
+    (0.5, 8.0 / 18.0),
+    (0.887_298_334_620_741_7, 5.0 / 18.0),
+];
 
 /// With visibility, a partly visible pair is refined while its larger form-factor estimate is
 /// at least this fraction of F_ε (see [`HierarchicalOptions::visibility`]).
@@ -133,6 +155,17 @@ struct LinkEstimate {
     visible: usize,
 }
 
+/// A point of a link's receiver at which its coupling is sampled ([`Hierarchy::link_points`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LinkPoint {
+    /// Its place (s, t) ∈ (0, 1)² in the receiver node's own parameters.
+    pub(crate) st: DVec2,
+    /// The point itself.
+    pub(crate) point: DVec3,
+    /// Its quadrature weight (the weights of all the points of a receiver sum to 1).
+    pub(crate) weight: f64,
+}
+
 /// The quadtrees of all input patches, their links, and the radiosities of every node.
 #[derive(Clone, Debug)]
 pub struct Hierarchy {
@@ -145,7 +178,7 @@ pub struct Hierarchy {
 }
 
 /// The point `(u, v)` of the bilinear patch with corners `c` (c0 at (0,0), c1 (1,0), c2 (1,1), c3 (0,1)).
-fn bilinear(c: &[DVec3], u: f64, v: f64) -> DVec3 {
+pub(crate) fn bilinear(c: &[DVec3], u: f64, v: f64) -> DVec3 {
     (1.0 - u) * (1.0 - v) * c[0] + u * (1.0 - v) * c[1] + u * v * c[2] + (1.0 - u) * v * c[3]
 }
 
@@ -153,7 +186,9 @@ impl Hierarchy {
     /// Builds the quadtrees and the links of `inputs` with the refinement oracle of `options`.
     ///
     /// Every ordered pair of input patches (receiver, source), i ≠ j, is
-    /// refined; nothing is solved yet (all radiosities are zero until
+    /// refined, except the pairs whose receiver reflects nothing (ρ = 0 in
+    /// every channel, as a lamp): its links would carry light that
+    /// `g_q = ρ_q Σ F_qp B_p` multiplies by zero. Nothing is solved yet (all radiosities are zero until
     /// [`Hierarchy::solve`]).
     ///
     /// # Panics
@@ -189,6 +224,10 @@ impl Hierarchy {
         }
         let occluders = options.visibility.then(|| Occluders::new(inputs));
         for q in 0..inputs.len() {
+            // A receiver that reflects nothing (a lamp of ρ = 0) would gather for nothing.
+            if inputs[q].reflectance == DVec3::ZERO {
+                continue;
+            }
             for p in 0..inputs.len() {
                 if p != q {
                     h.refine(q, p, occluders.as_ref());
@@ -256,43 +295,74 @@ impl Hierarchy {
         analytic::point_to_polygon(q.centre, q.normal, &p.vertices)
     }
 
-    /// The form factor a link q ← p carries: the mean of the point-to-polygon form factor over
-    /// [`LINK_QUADRATURE`]² points of q (the centres of a regular grid), zero if p faces away;
-    /// with `occluders`, each point's term counts only if a shadow ray reaches a point of p.
+    /// The receiver points of a link q ← p that see p: the [`LINK_QUADRATURE`]² Gauss-Legendre
+    /// points of q ([`GAUSS_LEGENDRE`] along each side, with the products of their weights),
+    /// less those that p faces away from and, with `occluders`, those whose shadow ray to p is
+    /// blocked.
     ///
-    /// The oracle's one-point estimate decides *where* to link; the link
-    /// itself carries this better average, since the centre alone
-    /// overestimates F for nearby pairs and the light would then not be
-    /// conserved. The shadow ray from the receiver point in grid cell (a, b)
-    /// goes to the source point in cell ((a + b) mod k, (2a + b) mod k), so
-    /// the k² rays spread over the source.
-    fn link_form_factor(&self, q: usize, p: usize, occluders: Option<&Occluders>) -> LinkEstimate {
+    /// The shadow ray from the receiver point (a, b) goes to the source's
+    /// point ((a + b) mod k, (2a + b) mod k), so the k² rays spread over the
+    /// source. Every link's coupling is an integral over these points: the
+    /// form factor here ([`Hierarchy::build`]), and the couplings of the
+    /// other bases of [`crate::wavelet`], which therefore see exactly what a
+    /// Haar link sees.
+    pub(crate) fn link_points(
+        &self,
+        q: usize,
+        p: usize,
+        occluders: Option<&Occluders>,
+    ) -> Vec<LinkPoint> {
         let (q, p) = (&self.nodes[q], &self.nodes[p]);
         let k = LINK_QUADRATURE;
-        let point = |node: &Node, a: usize, b: usize| {
-            let t = DVec2::new((a as f64 + 0.5) / k as f64, (b as f64 + 0.5) / k as f64);
-            let uv = node.uv_min + (node.uv_max - node.uv_min) * t;
+        let node_of = |a: usize, b: usize| DVec2::new(GAUSS_LEGENDRE[a].0, GAUSS_LEGENDRE[b].0);
+        let point = |node: &Node, st: DVec2| {
+            let uv = node.uv_min + (node.uv_max - node.uv_min) * st;
             bilinear(&self.inputs[node.input].vertices, uv.x, uv.y)
         };
-        let (mut sum, mut visible) = (0.0, 0);
-        for a in 0..k {
-            for b in 0..k {
-                let x = point(q, a, b);
+        let mut points = Vec::with_capacity(k * k);
+        for (a, &(_, w_a)) in GAUSS_LEGENDRE.iter().enumerate() {
+            for (b, &(_, w_b)) in GAUSS_LEGENDRE.iter().enumerate() {
+                let st = node_of(a, b);
+                let x = point(q, st);
                 if p.normal.dot(x - p.centre) <= 0.0 {
                     continue;
                 }
                 if let Some(occluders) = occluders
-                    && !occluders.visible(x, point(p, (a + b) % k, (2 * a + b) % k))
+                    && !occluders.visible(x, point(p, node_of((a + b) % k, (2 * a + b) % k)))
                 {
                     continue;
                 }
-                visible += 1;
-                sum += analytic::point_to_polygon(x, q.normal, &p.vertices);
+                points.push(LinkPoint {
+                    st,
+                    point: x,
+                    weight: w_a * w_b,
+                });
             }
         }
+        points
+    }
+
+    /// The form factor a link q ← p carries: the mean of the point-to-polygon form factor over
+    /// q by the [`LINK_QUADRATURE`]² Gauss-Legendre points of [`Hierarchy::link_points`], zero
+    /// where p faces away; with `occluders`, each point's term counts only if a shadow ray
+    /// reaches a point of p.
+    ///
+    /// The oracle's one-point estimate decides *where* to link; the link
+    /// itself carries this better average, since the centre alone
+    /// overestimates F for nearby pairs and the light would then not be
+    /// conserved.
+    fn link_form_factor(&self, q: usize, p: usize, occluders: Option<&Occluders>) -> LinkEstimate {
+        let points = self.link_points(q, p, occluders);
+        let (receiver, source) = (&self.nodes[q], &self.nodes[p]);
+        let form_factor = points
+            .iter()
+            .map(|x| {
+                x.weight * analytic::point_to_polygon(x.point, receiver.normal, &source.vertices)
+            })
+            .sum();
         LinkEstimate {
-            form_factor: sum / (k * k) as f64,
-            visible,
+            form_factor,
+            visible: points.len(),
         }
     }
 
@@ -417,6 +487,11 @@ impl Hierarchy {
         b
     }
 
+    /// The options it was built with.
+    pub fn options(&self) -> HierarchicalOptions {
+        self.options
+    }
+
     /// The input patches.
     pub fn inputs(&self) -> &[Patch] {
         &self.inputs
@@ -457,11 +532,11 @@ impl Hierarchy {
         self.radiosity[i]
     }
 
-    /// The radiosity of the leaf that holds `point` of input patch `i`.
+    /// The leaf of input patch `i` that holds `point`, and the point's (u, v) in the input patch.
     ///
     /// The point's (u, v) are found by projecting on the patch's edges,
     /// exact for a parallelogram. Points outside the patch are clamped to it.
-    pub fn radiosity_at(&self, i: usize, point: DVec3) -> DVec3 {
+    pub fn leaf_at(&self, i: usize, point: DVec3) -> (usize, DVec2) {
         let c = &self.inputs[i].vertices;
         let (eu, ev) = (c[1] - c[0], c[3] - c[0]);
         let d = point - c[0];
@@ -480,12 +555,17 @@ impl Hierarchy {
                 })
                 .unwrap_or(children[0]);
         }
-        self.radiosity[k]
+        (k, uv)
+    }
+
+    /// The radiosity of the leaf that holds `point` of input patch `i` ([`Hierarchy::leaf_at`]).
+    pub fn radiosity_at(&self, i: usize, point: DVec3) -> DVec3 {
+        self.radiosity[self.leaf_at(i, point).0]
     }
 }
 
 /// The input patches as triangles in a BVH, for the links' shadow rays.
-struct Occluders {
+pub(crate) struct Occluders {
     bvh: Bvh,
     /// How far shadow rays stay from their ends, [`SHADOW_OFFSET`] of the scene's size.
     offset: f64,
@@ -497,7 +577,8 @@ struct Occluders {
 pub const SHADOW_OFFSET: f64 = 1e-5;
 
 impl Occluders {
-    fn new(inputs: &[Patch]) -> Occluders {
+    /// The BVH of `inputs`' triangles.
+    pub(crate) fn new(inputs: &[Patch]) -> Occluders {
         let mut triangles = Vec::new();
         let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
         for patch in inputs {

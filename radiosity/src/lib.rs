@@ -15,6 +15,7 @@
 //! | [`cornell`] | the Cornell box from its measured data: patches, the light cut out of the ceiling | (5.19) | `fig5_36_cornell_box`, `fig5_38_colour_bleeding` |
 //! | [`display`] | vertex radiosities averaged from the patches, Gouraud display, tone to sRGB | | `fig5_36_cornell_box`, `cornell_with_tracer` (Extra 5.5.2) |
 //! | [`hierarchical`] | hierarchical radiosity: quadtrees, links by a refinement oracle, push-pull | (5.23) | `chart_solvers` |
+//! | [`wavelet`] | wavelet radiosity: the same links with a basis on every node, Haar (hierarchical radiosity) or piecewise linear | (5.22) as an integral equation | `chart_wavelet` (Chart 5.5.3), `wavelet_floor` (Extra 5.5.3) |
 //! | [`figures`] | every figure and chart of the section as library code, in chapter order | | all of them |
 
 pub mod cornell;
@@ -25,6 +26,7 @@ pub mod patch;
 pub mod progressive;
 pub mod solve;
 pub mod system;
+pub mod wavelet;
 
 pub mod figures;
 

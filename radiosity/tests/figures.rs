@@ -1,5 +1,6 @@
-//! The section's figure that is cheap enough for `cargo test`: the empty cube (Extra 5.5.1),
-//! whose text the book quotes. The other figures render in the gallery.
+//! The section's figures that are cheap enough for `cargo test`: the empty cube (Extra 5.5.1),
+//! whose text the book quotes, and the floor by the glowing wall (Extra 5.5.3). The other
+//! figures render in the gallery.
 
 use radiosity::figures::empty_cube::FIGURE;
 use std::path::Path;
@@ -45,4 +46,36 @@ fn the_empty_cube_figure_solves_exactly_and_shows_the_centre_hemicubes_error_and
         "{}",
         output.measured
     );
+}
+
+#[test]
+fn the_wavelet_floor_figure_draws_haars_staircase_beside_the_linear_segments() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("radiosity_wavelet_floor");
+    std::fs::create_dir_all(&dir).unwrap();
+    let output = (radiosity::figures::wavelet_floor::FIGURE.render)(&dir).unwrap();
+    assert_eq!(
+        output.files,
+        vec![dir.join("wavelet_floor.svg"), dir.join("wavelet_floor.csv")]
+    );
+    let svg = std::fs::read_to_string(&output.files[0]).unwrap();
+    assert!(svg.contains("Haar (hierarchical radiosity)") && svg.contains("linear"));
+    // The profile: x, exact, haar, linear, from the lamp's foot to the far edge.
+    let text = std::fs::read_to_string(&output.files[1]).unwrap();
+    let rows: Vec<[f64; 4]> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3]]
+        })
+        .collect();
+    assert_eq!(rows.len(), 1001);
+    // Haar is constant on each element: a handful of values, one per element along the line.
+    let mut steps: Vec<f64> = rows.iter().map(|r| r[2]).collect();
+    steps.dedup();
+    assert!((5..=12).contains(&steps.len()), "{} steps", steps.len());
+    // The linear basis follows the exact curve far more closely.
+    let worst = |k: usize| rows.iter().map(|r| (r[k] - r[1]).abs()).fold(0.0, f64::max);
+    assert!(worst(3) < worst(2) / 3.0, "{} {}", worst(2), worst(3));
+    assert!(output.measured.contains("links"), "{}", output.measured);
 }

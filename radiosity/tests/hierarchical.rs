@@ -2,76 +2,30 @@
 //!
 //! The reference is the exact discrete solution at n = 8 (384 patches, the
 //! closed-form form factors, solved directly); the hierarchy starts from the
-//! cube's ten input patches ([`cube_input_patches`]) and links down to a
+//! cube's ten input patches (`figures::empty_cube::cube_input_patches`) and links down to a
 //! minimum area of 1/64 (the same 8 × 8 patches per face) or below.
-//! Measured with `HierarchicalOptions { f_eps, min_area, .. }` at ρ = 0.75:
+//! Measured with `HierarchicalOptions { f_eps, min_area, .. }` at ρ = 0.75 (links averaged at
+//! 3 × 3 Gauss-Legendre points of the receiver, `GAUSS_LEGENDRE`):
 //!
 //! | F_ε | A_ε | leaves | links | Σ A B / exact | floor mean error |
 //! |---|---|---|---|---|---|
-//! | 0.02 | 1/64 | 400 | 17 656 | 1.0082 | +1.1 % |
-//! | 0.01 | 1/64 | 400 | 46 960 | 1.0025 | +0.3 % |
-//! | 0.005 | 1/64 | 400 | 91 936 | 0.9996 | −0.1 % |
-//! | 0.01 | 1/256 | 1 528 | 100 384 | 1.0070 | +0.9 % |
-//! | 0.01 | 1/1024 | 4 396 | 211 552 | 1.0101 | +1.3 % |
+//! | 0.02 | 1/64 | 400 | 17 656 | 1.0051 | +0.7 % |
+//! | 0.01 | 1/64 | 400 | 46 960 | 1.0011 | +0.2 % |
+//! | 0.005 | 1/64 | 400 | 91 936 | 0.9986 | −0.2 % |
+//! | 0.01 | 1/256 | 1 528 | 100 384 | 1.0056 | +0.7 % |
+//! | 0.01 | 1/1024 | 4 396 | 211 552 | 1.0084 | +1.1 % |
 //!
 //! against 384² = 147 456 form factors for the matrix at n = 8, and
 //! 4 396² ≈ 1.9·10⁷ for a matrix over the finest hierarchy's leaves.
 
 use glam::DVec3;
-use radiosity::figures::empty_cube::{CUBE_LIGHT, CubeFace, empty_cube};
+use radiosity::figures::empty_cube::{CubeFace, cube_input_patches, empty_cube};
 use radiosity::form_factor::{Method, form_factor_matrix};
 use radiosity::hierarchical::{HierarchicalOptions, Hierarchy};
 use radiosity::patch::Patch;
 use radiosity::system::RadiositySystem;
 
 const RHO: f64 = 0.75;
-
-/// The empty unit cube of `shared/bench/radiosity.md` as ten input patches, all of reflectance `rho`:
-/// five whole faces, and the ceiling cut into its emitting centre square [`CUBE_LIGHT`]² (E = 1) and
-/// four rectangles around it.
-///
-/// The light must be an input patch of its own, since a node's emission is
-/// its input patch's. The order is the floor, the ceiling's five pieces (the
-/// light first), then the walls x = 0, x = 1, z = 0, z = 1, each facing inward.
-///
-fn cube_input_patches(rho: f64) -> Vec<Patch> {
-    let [a, b] = CUBE_LIGHT;
-    let rho = DVec3::splat(rho);
-    // An axis-aligned square on the plane x[k] = c, facing +k (c = 0) or −k (c = 1).
-    let rect = |k: usize, c: f64, u: [f64; 2], v: [f64; 2], e: f64| {
-        let (p, q) = ((k + 1) % 3, (k + 2) % 3);
-        let corner = |s: f64, t: f64| {
-            let mut x = DVec3::ZERO;
-            x[k] = c;
-            x[p] = s;
-            x[q] = t;
-            x
-        };
-        let mut vertices = vec![
-            corner(u[0], v[0]),
-            corner(u[1], v[0]),
-            corner(u[1], v[1]),
-            corner(u[0], v[1]),
-        ];
-        if c == 1.0 {
-            vertices.reverse();
-        }
-        Patch::new(vertices, rho, DVec3::splat(e))
-    };
-    // On the ceiling (k = 1), u runs along z and v along x.
-    vec![
-        rect(1, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
-        rect(1, 1.0, [a, b], [a, b], 1.0),
-        rect(1, 1.0, [0.0, a], [0.0, 1.0], 0.0),
-        rect(1, 1.0, [b, 1.0], [0.0, 1.0], 0.0),
-        rect(1, 1.0, [a, b], [0.0, a], 0.0),
-        rect(1, 1.0, [a, b], [b, 1.0], 0.0),
-        rect(0, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
-        rect(0, 1.0, [0.0, 1.0], [0.0, 1.0], 0.0),
-        rect(2, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
-        rect(2, 1.0, [0.0, 1.0], [0.0, 1.0], 0.0),
-    ]
-}
 
 /// The exact n = 8 solution of the empty cube.
 fn exact_cube() -> Vec<f64> {

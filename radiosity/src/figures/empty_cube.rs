@@ -201,6 +201,59 @@ pub fn empty_cube(n: usize, rho: f64) -> Vec<Patch> {
     patches
 }
 
+/// The empty unit cube of `shared/bench/radiosity.md` as ten input patches, all of reflectance `rho`:
+/// five whole faces, and the ceiling cut into its emitting centre square [`CUBE_LIGHT`]² (E = 1) and
+/// four rectangles around it.
+///
+/// The light must be an input patch of its own, since a node's emission is
+/// its input patch's. The order is the floor, the ceiling's five pieces (the
+/// light first), then the walls x = 0, x = 1, z = 0, z = 1, each facing inward.
+///
+/// ```
+/// use radiosity::figures::empty_cube::cube_input_patches;
+/// let inputs = cube_input_patches(0.75);
+/// assert_eq!(inputs.len(), 10);
+/// assert_eq!(inputs.iter().map(|p| p.area()).sum::<f64>(), 6.0);
+/// ```
+pub fn cube_input_patches(rho: f64) -> Vec<Patch> {
+    let [a, b] = CUBE_LIGHT;
+    let rho = DVec3::splat(rho);
+    // An axis-aligned square on the plane x[k] = c, facing +k (c = 0) or −k (c = 1).
+    let rect = |k: usize, c: f64, u: [f64; 2], v: [f64; 2], e: f64| {
+        let (p, q) = ((k + 1) % 3, (k + 2) % 3);
+        let corner = |s: f64, t: f64| {
+            let mut x = DVec3::ZERO;
+            x[k] = c;
+            x[p] = s;
+            x[q] = t;
+            x
+        };
+        let mut vertices = vec![
+            corner(u[0], v[0]),
+            corner(u[1], v[0]),
+            corner(u[1], v[1]),
+            corner(u[0], v[1]),
+        ];
+        if c == 1.0 {
+            vertices.reverse();
+        }
+        Patch::new(vertices, rho, DVec3::splat(e))
+    };
+    // On the ceiling (k = 1), u runs along z and v along x.
+    vec![
+        rect(1, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
+        rect(1, 1.0, [a, b], [a, b], 1.0),
+        rect(1, 1.0, [0.0, a], [0.0, 1.0], 0.0),
+        rect(1, 1.0, [b, 1.0], [0.0, 1.0], 0.0),
+        rect(1, 1.0, [a, b], [0.0, a], 0.0),
+        rect(1, 1.0, [a, b], [b, 1.0], 0.0),
+        rect(0, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
+        rect(0, 1.0, [0.0, 1.0], [0.0, 1.0], 0.0),
+        rect(2, 0.0, [0.0, 1.0], [0.0, 1.0], 0.0),
+        rect(2, 1.0, [0.0, 1.0], [0.0, 1.0], 0.0),
+    ]
+}
+
 /// The summary line of a solution.
 fn summary(b: &[f64], n: usize) -> String {
     let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;

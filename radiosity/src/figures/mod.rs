@@ -6,9 +6,10 @@
 //! Cornell box that opens it (Fig. 5.36), the form factors (Fig. 5.37's
 //! subject, measured in Chart 5.5.1), the system (5.23) solved on the exact
 //! empty cube (Extra 5.5.1) and the solvers timed (Chart 5.5.2), the
-//! radiosity picture with its colour bleeding (Fig. 5.38), and radiosity
-//! combined with ray tracing, as the section's last paragraph suggests
-//! (Extra 5.5.2).
+//! radiosity picture with its colour bleeding (Fig. 5.38), radiosity
+//! combined with ray tracing, as the end of 5.5.1 suggests (Extra 5.5.2),
+//! and wavelet radiosity, the third family of solvers that 5.5.2 names
+//! beside the matrix and progressive refinement (Chart 5.5.3, Extra 5.5.3).
 
 use lighting::figure::Figure;
 
@@ -23,6 +24,9 @@ pub mod fig5_38_colour_bleeding;
 
 pub mod cornell_with_tracer;
 
+pub mod chart_wavelet;
+pub mod wavelet_floor;
+
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_36_cornell_box::FIGURE,
@@ -31,6 +35,8 @@ pub const ALL: &[Figure] = &[
     chart_solvers::FIGURE,
     fig5_38_colour_bleeding::FIGURE,
     cornell_with_tracer::FIGURE,
+    chart_wavelet::FIGURE,
+    wavelet_floor::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures (none: `empty_cube`, once a tool
