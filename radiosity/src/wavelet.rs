@@ -58,12 +58,13 @@
 //! for the linear basis (a node's mean and slopes from the other's). A
 //! linear link costs 16 times as much in every sweep and 17 times as many
 //! form-factor evaluations to build (below); in exchange the linear basis
-//! needs far fewer links for the same error (`chart_wavelet`, Chart 5.5.3).
+//! needs far fewer links for the same error (`chart_wavelet`, Chart 5.5.3;
+//! `wavelet_floor`, Extra 5.5.3, draws both solutions beside the exact one).
 //!
 //! **The couplings.** Each K_ab is a mean over the receiver and an integral
 //! over the source. The mean is taken at the Gauss-Legendre points of a
-//! Haar link ([`Hierarchy::link_points`], 3 × 3 of them, with their
-//! visibility), so K_00 is the link's form factor itself. The integral over
+//! Haar link (3 × 3 of them, [`GAUSS_LEGENDRE`], with the same shadow
+//! rays), so K_00 is the link's form factor itself. The integral over
 //! the source, `S_b(x) = ∫_p G(x, y) φ_b(y) dA_y`, uses Lambert's formula
 //! ([`analytic::point_to_polygon`]), which stays exact for nodes that touch:
 //! for b = 0 it *is* Lambert's formula, and for the varying functions it is
