@@ -183,6 +183,77 @@ pub fn read_csv(path: &Path) -> io::Result<Vec<Measurement>> {
         .collect()
 }
 
+/// The points no other point beats on both counts, fastest first: the lower
+/// left edge of a chart of error against time (its Pareto front).
+///
+/// Each point of the front is more accurate than every faster point, so
+/// reading it left to right says which method (and parameter) to take for
+/// each budget of time. Points with a non-finite error or time are skipped.
+///
+/// ```
+/// use lighting::chart::{Measurement, pareto_front};
+/// let rows = [
+///     Measurement::new("fine", "1", 0.01, 2.0),
+///     Measurement::new("coarse", "1", 0.1, 1.0),
+///     Measurement::new("coarse", "2", 0.05, 3.0), // slower and less accurate than "fine"
+/// ];
+/// let front: Vec<&str> = pareto_front(&rows).iter().map(|m| m.method.as_str()).collect();
+/// assert_eq!(front, ["coarse", "fine"]);
+/// ```
+pub fn pareto_front(rows: &[Measurement]) -> Vec<&Measurement> {
+    let mut points: Vec<&Measurement> = rows
+        .iter()
+        .filter(|r| r.error.is_finite() && r.seconds.is_finite())
+        .collect();
+    points.sort_by(|a, b| {
+        a.seconds
+            .total_cmp(&b.seconds)
+            .then(a.error.total_cmp(&b.error))
+    });
+    let mut front: Vec<&Measurement> = Vec::new();
+    for point in points {
+        if front.last().is_none_or(|best| point.error < best.error) {
+            front.push(point);
+        }
+    }
+    front
+}
+
+/// A number with three significant digits, in plain decimals from 0.001 up, else in
+/// scientific notation: `0.197`, `0.00310`, `3.10e-5`.
+fn three_digits(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        format!("{x}")
+    } else if x.abs() >= 1e-3 {
+        let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+/// [`pareto_front`] as a phrase for a caption: each point's method, parameter
+/// and error, fastest first, e.g. `"point 0.197, trilinear gl 0.0770, ewa 0.0410"`.
+///
+/// ```
+/// use lighting::chart::{Measurement, describe_pareto_front};
+/// let rows = [
+///     Measurement::new("fine", "1", 0.0123, 2.0),
+///     Measurement::new("coarse", "", 0.1, 1.0),
+/// ];
+/// assert_eq!(describe_pareto_front(&rows), "coarse 0.100, fine 1 0.0123");
+/// ```
+pub fn describe_pareto_front(rows: &[Measurement]) -> String {
+    let points: Vec<String> = pareto_front(rows)
+        .iter()
+        .map(|m| match m.param.as_str() {
+            "" => format!("{} {}", m.method, three_digits(m.error)),
+            param => format!("{} {param} {}", m.method, three_digits(m.error)),
+        })
+        .collect();
+    points.join(", ")
+}
+
 /// Formats a time in seconds with an SI prefix: `1 ns`, `20 µs`, `3 s`.
 fn format_seconds(seconds: f64) -> String {
     let (scale, unit) = match seconds.abs() {
