@@ -72,7 +72,7 @@ pub trait Brdf {
 // ANCHOR_END: brdf_trait
 
 /// Checks the crate's precondition on directions (debug builds only).
-fn debug_assert_unit(normal: Vec3, to_light: Vec3, to_viewer: Vec3) {
+pub(crate) fn debug_assert_unit(normal: Vec3, to_light: Vec3, to_viewer: Vec3) {
     debug_assert!(
         normal.is_normalized(),
         "normal must be unit length: {normal}"
@@ -363,8 +363,22 @@ pub struct CookTorrance {
     pub f0: f32,
 }
 
-impl Brdf for CookTorrance {
-    fn eval(&self, normal: Vec3, to_light: Vec3, to_viewer: Vec3) -> f32 {
+impl CookTorrance {
+    /// The Cook-Torrance BRDF with the distribution `D` given as a function
+    /// of `n·h`: [`Brdf::eval`] is this with [`ggx_distribution`].
+    ///
+    /// `f = k_d/π + k_s · distribution(n·h) · G₂(l, v) · F(v·h) / (4 (n·l)(n·v))`
+    ///
+    /// Used by [`crate::sh_lobe`], which replaces the GGX lobe by its
+    /// spherical-harmonic expansion and keeps `G₂` and `F` exact. Same
+    /// conventions and the same 0 below the horizon as `eval`.
+    pub fn eval_with_distribution(
+        &self,
+        normal: Vec3,
+        to_light: Vec3,
+        to_viewer: Vec3,
+        distribution: impl Fn(f32) -> f32,
+    ) -> f32 {
         debug_assert_unit(normal, to_light, to_viewer);
         let (n, l, v) = (normal, to_light, to_viewer);
         let n_dot_l = n.dot(l);
@@ -375,13 +389,22 @@ impl Brdf for CookTorrance {
         let alpha = self.roughness.max(MIN_ROUGHNESS);
         let a2 = alpha * alpha;
         let h = (l + v).normalize();
-        let d = ggx_distribution(n.dot(h).max(0.0), alpha);
+        let d = distribution(n.dot(h).max(0.0));
         // G₂ / (4 (n·l)(n·v)) for the height-correlated Smith GGX term.
         let visibility = 0.5
             / (n_dot_l * (n_dot_v * n_dot_v * (1.0 - a2) + a2).sqrt()
                 + n_dot_v * (n_dot_l * n_dot_l * (1.0 - a2) + a2).sqrt());
         let f = schlick_fresnel(self.f0, v.dot(h));
         self.k_d / PI + self.k_s * d * visibility * f
+    }
+}
+
+impl Brdf for CookTorrance {
+    fn eval(&self, normal: Vec3, to_light: Vec3, to_viewer: Vec3) -> f32 {
+        let alpha = self.roughness.max(MIN_ROUGHNESS);
+        self.eval_with_distribution(normal, to_light, to_viewer, |n_dot_h| {
+            ggx_distribution(n_dot_h, alpha)
+        })
     }
 }
 
@@ -445,3 +468,68 @@ pub fn directional_albedo<B: Brdf + ?Sized>(
     (sum * std::f64::consts::PI / (f64::from(k) * f64::from(k))) as f32
 }
 // ANCHOR_END: directional_albedo
+
+/// `count` pairs `(l, v)` of directions above a surface with normal `+z`,
+/// each drawn independently from the cosine-weighted hemisphere (density
+/// `cos θ/π`), from a [`SplitMix64`](crate::random::SplitMix64) seeded with `seed`.
+///
+/// The sample set of [`relative_rms_error`]: averaging over these pairs
+/// weighs every pair of directions by `cos θ_l · cos θ_v`, so an error
+/// counts as much as the light it puts on the screen, and the weight is
+/// symmetric in `l` and `v` like a reciprocal BRDF.
+///
+/// ```
+/// use lighting::brdf::cosine_weighted_pairs;
+/// let pairs = cosine_weighted_pairs(100, 1);
+/// assert_eq!(pairs.len(), 100);
+/// assert!(pairs.iter().all(|(l, v)| l.z > 0.0 && v.z > 0.0 && l.is_normalized()));
+/// ```
+pub fn cosine_weighted_pairs(count: usize, seed: u64) -> Vec<(Vec3, Vec3)> {
+    let mut rng = crate::random::SplitMix64::new(seed);
+    let mut direction = || {
+        // sin²θ = u₁ is cosine-weighted; 1 − u₁ ∈ (0, 1] keeps cos θ > 0.
+        let u1 = rng.next_f32();
+        let phi = 2.0 * PI * rng.next_f32();
+        let (sin_theta, cos_theta) = (u1.sqrt(), (1.0 - u1).sqrt());
+        Vec3::new(sin_theta * phi.cos(), sin_theta * phi.sin(), cos_theta).normalize()
+    };
+    (0..count).map(|_| (direction(), direction())).collect()
+}
+
+/// The relative RMS difference of two BRDFs over `pairs` (normal `+z`),
+/// each pair weighted by `c = cos θ_l · cos θ_v`:
+///
+/// `e = √(Σ c·(f_approx(l, v) − f_reference(l, v))² / Σ c·f_reference(l, v)²)`
+///
+/// computed in `f64`. With the pairs of [`cosine_weighted_pairs`] (density
+/// `cos θ_l cos θ_v/π²`) this is the `L²` norm, over all pairs of
+/// directions, of the error of the *cosine-weighted BRDF*
+/// `f·cos θ_l·cos θ_v`, the factor by which a pair of directions passes
+/// light on, relative to the reference's own norm: 0 for a perfect copy,
+/// 1 for a BRDF that is everywhere 0. (Without the weight, the pairs near
+/// the horizon, where a microfacet BRDF grows like `1/(cos θ_l cos θ_v)` but
+/// passes on almost no light, would dominate it.) The measure of every
+/// representation of 5.1.5: a table, a sum of separable terms, a truncated
+/// spherical-harmonic series.
+///
+/// ```
+/// use lighting::brdf::{cosine_weighted_pairs, relative_rms_error, Lambertian};
+/// let pairs = cosine_weighted_pairs(64, 2);
+/// let e = relative_rms_error(&Lambertian { k_d: 0.4 }, &Lambertian { k_d: 0.5 }, &pairs);
+/// assert!((e - 0.2).abs() < 1e-6); // everywhere 20 % too low
+/// ```
+pub fn relative_rms_error<A: Brdf + ?Sized, R: Brdf + ?Sized>(
+    approx: &A,
+    reference: &R,
+    pairs: &[(Vec3, Vec3)],
+) -> f64 {
+    let (mut difference, mut norm) = (0.0f64, 0.0f64);
+    for &(l, v) in pairs {
+        let c = f64::from(l.z) * f64::from(v.z);
+        let f_ref = f64::from(reference.eval(Vec3::Z, l, v));
+        let f = f64::from(approx.eval(Vec3::Z, l, v));
+        difference += c * (f - f_ref).powi(2);
+        norm += c * f_ref * f_ref;
+    }
+    (difference / norm).sqrt()
+}

@@ -50,7 +50,13 @@ pub mod phong;
 pub mod whitted;
 
 pub mod brdf;
+pub mod brdf_table;
+pub mod separable;
+pub mod sh_lobe;
+pub mod ward;
+
 pub mod fast_sqrt;
+pub mod sqrt_table;
 
 pub mod chart;
 pub mod figure;
