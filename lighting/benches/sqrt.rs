@@ -1,4 +1,5 @@
-//! Criterion benchmark of the square roots of `lighting::fast_sqrt`.
+//! Criterion benchmark of the square roots of `lighting::fast_sqrt` and
+//! `lighting::sqrt_table`.
 //!
 //! Each benchmark maps one method over the same 4096 inputs (spread
 //! log-uniformly over `[2^-10, 2^10]`) into an output array, so the numbers
@@ -12,6 +13,7 @@ use lighting::Vec3;
 use lighting::fast_sqrt::{
     LOMONT_MAGIC, fast_inv_sqrt, fast_inv_sqrt_with_magic, fast_normalize, fast_sqrt,
 };
+use lighting::sqrt_table::SqrtTable;
 use std::hint::black_box;
 
 /// Number of inputs per benchmark iteration.
@@ -63,6 +65,21 @@ fn square_roots(c: &mut Criterion) {
     bench_map(&mut group, "fast_sqrt", "2 steps", &xs, |x| fast_sqrt(x, 2));
     bench_map(&mut group, "fast_inv_sqrt_lomont", "1 steps", &xs, |x| {
         fast_inv_sqrt_with_magic(x, LOMONT_MAGIC, 1)
+    });
+    // Lalonde and Dawson's table, 128 B to 512 KiB.
+    for bits in [4u32, 7, 10, 13, 16] {
+        let table = SqrtTable::new(bits);
+        bench_map(
+            &mut group,
+            "sqrt_table",
+            &format!("{bits} bits"),
+            &xs,
+            |x| table.sqrt(x),
+        );
+    }
+    let gems = SqrtTable::graphics_gems(7);
+    bench_map(&mut group, "sqrt_table_graphics_gems", "7 bits", &xs, |x| {
+        gems.sqrt(x)
     });
     group.finish();
 }

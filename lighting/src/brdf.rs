@@ -29,6 +29,12 @@
 //! | [`NormalizedBlinnPhong`] | `k_d/π + k_s·N(n)·(n·h)^n` | yes | yes |
 //! | [`CookTorrance`] | `k_d/π + k_s·D·G·F / (4 (n·l)(n·v))` | yes | yes |
 //!
+//! The rest of 5.1.5 uses the same trait: Ward's anisotropic BRDF in
+//! [`crate::ward`], and the representations of a BRDF as data, a table
+//! ([`crate::brdf_table`]), a sum of separable terms ([`crate::separable`])
+//! and spherical harmonics of a lobe ([`crate::sh_lobe`]), whose error
+//! against the model they stand for is [`relative_rms_error`].
+//!
 //! The reflectances are scalars (one channel, "monochrome"): a colour
 //! version multiplies `k_d` and the Fresnel `F0` per channel, nothing else
 //! changes. Every BRDF here returns 0 when the light or the viewer is on or

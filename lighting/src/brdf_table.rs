@@ -87,6 +87,7 @@ impl Parameterization {
                     delta_phi / PI,
                 ]
             }
+            // ANCHOR: half_difference
             Parameterization::HalfDifference | Parameterization::HalfDifferenceSqrt => {
                 let h = (l + v).normalize();
                 let theta_h = angle(n.dot(h));
@@ -107,7 +108,7 @@ impl Parameterization {
                     u_h
                 };
                 [u_h, angle(l.dot(h)) / FRAC_PI_2, phi_d / FRAC_PI_2]
-            }
+            } // ANCHOR_END: half_difference
         }
     }
 
@@ -118,7 +119,11 @@ impl Parameterization {
     /// pair with a large `θ_h` and `θ_d`); a BRDF is 0 there.
     pub fn directions(self, u: [f32; 3]) -> (Vec3, Vec3) {
         let spherical = |theta: f32, phi: f32| {
-            Vec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
+            Vec3::new(
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            )
         };
         match self {
             Parameterization::IncidentOutgoing => (

@@ -249,6 +249,73 @@ fn log_range(lo: f64, hi: f64) -> std::ops::Range<f64> {
     10f64.powf(llo - margin)..10f64.powf(lhi + margin)
 }
 
+/// The place for the legend of a log-log chart over `x_range` × `y_range`
+/// that covers the fewest of `points`: the legend is `size` (width, height,
+/// as fractions of the plotting area) and may sit in a corner or in the
+/// middle of a side; `preferred` wins a tie, then the corners, then the
+/// middles of the sides.
+fn legend_position(
+    points: &[(f64, f64)],
+    x_range: &std::ops::Range<f64>,
+    y_range: &std::ops::Range<f64>,
+    size: (f64, f64),
+    preferred: SeriesLabelPosition,
+) -> SeriesLabelPosition {
+    use SeriesLabelPosition::*;
+    let unit = |v: f64, r: &std::ops::Range<f64>| {
+        (v.log10() - r.start.log10()) / (r.end.log10() - r.start.log10())
+    };
+    // A point's dot and label reach about 3 % beyond it.
+    let pad = 0.03;
+    let (w, h) = (size.0 + pad, size.1 + pad);
+    let band = |t: f64, extent: f64, place: u8| match place {
+        0 => t < extent,
+        1 => (t - 0.5).abs() < extent / 2.0,
+        _ => t > 1.0 - extent,
+    };
+    // (position, horizontal place, vertical place): 0 low, 1 middle, 2 high.
+    let candidates = [
+        (UpperRight, 2, 2),
+        (UpperLeft, 0, 2),
+        (LowerRight, 2, 0),
+        (LowerLeft, 0, 0),
+        (UpperMiddle, 1, 2),
+        (LowerMiddle, 1, 0),
+        (MiddleRight, 2, 1),
+        (MiddleLeft, 0, 1),
+    ];
+    let covered = |&(_, across, up): &(SeriesLabelPosition, u8, u8)| {
+        points
+            .iter()
+            .filter(|&&(x, y)| band(unit(x, x_range), w, across) && band(unit(y, y_range), h, up))
+            .count()
+    };
+    let fewest = candidates.iter().map(covered).min().unwrap_or(0);
+    candidates
+        .iter()
+        .find(|c| c.0 == preferred && covered(c) == fewest)
+        .or_else(|| candidates.iter().find(|c| covered(c) == fewest))
+        .map_or(preferred, |c| c.0.clone())
+}
+
+/// The size of a legend of `names` as fractions of a plotting area of
+/// `width` × `height` pixels, at a label font of `font_px`.
+fn legend_size<'a>(
+    names: impl Iterator<Item = &'a str>,
+    width: f64,
+    height: f64,
+    font_px: f64,
+) -> (f64, f64) {
+    let (mut count, mut longest) = (0usize, 0usize);
+    for name in names {
+        count += 1;
+        longest = longest.max(name.chars().count());
+    }
+    let w = 0.55 * font_px * longest as f64 + 45.0;
+    let h = 1.3 * font_px * count as f64 + 16.0;
+    (w / width, h / height)
+}
+
 /// Draws `rows` as an SVG chart of error against time, log-log, at `path`.
 ///
 /// - x axis: `seconds`, log scale, ticks labelled with SI prefixes
@@ -258,7 +325,9 @@ fn log_range(lo: f64, hi: f64) -> std::ops::Range<f64> {
 ///   appearance), its points joined in the order of `param` (numeric order
 ///   when all of the method's params are numbers) and each point labelled
 ///   with its `param`; a legend names the methods.
-/// - Axis ranges come from the data with a margin on each side.
+/// - Axis ranges come from the data with a margin on each side; the legend
+///   goes in the corner (or the middle of a side) where it covers the
+///   fewest points (upper right if it ties).
 /// - **Zero (or negative) errors** cannot be drawn on a log axis: they are
 ///   drawn at a floor one decade below the smallest positive error of all
 ///   rows (1e-16 if there is none), and their label gets a "(0)" suffix.
@@ -312,6 +381,17 @@ pub fn plot_error_vs_seconds(
         }
     }
 
+    let (x_range, y_range) = (log_range(x_lo, x_hi), log_range(y_lo, y_hi));
+    let all_points: Vec<(f64, f64)> = rows.iter().map(|r| point(r)).collect();
+    // The plotting area is about 800 × 480 of the 900 × 600 pixels.
+    let size = legend_size(methods.iter().copied(), 800.0, 480.0, 14.0);
+    let legend = legend_position(
+        &all_points,
+        &x_range,
+        &y_range,
+        size,
+        SeriesLabelPosition::UpperRight,
+    );
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 600)).into_drawing_area();
@@ -321,10 +401,7 @@ pub fn plot_error_vs_seconds(
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
-            .build_cartesian_2d(
-                log_range(x_lo, x_hi).log_scale(),
-                log_range(y_lo, y_hi).log_scale(),
-            )?;
+            .build_cartesian_2d(x_range.clone().log_scale(), y_range.clone().log_scale())?;
         chart
             .configure_mesh()
             .x_desc(x_label)
@@ -363,7 +440,7 @@ pub fn plot_error_vs_seconds(
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 14))
@@ -442,7 +519,8 @@ pub struct Panel {
 /// Draws `panels` as one SVG figure of log-log charts, `columns` per row, under `title`.
 ///
 /// Each panel has its own axes (ranges from its data with a margin), its
-/// series as coloured lines with a dot at each point, and a legend. A
+/// series as coloured lines with a dot at each point, and a legend (where
+/// it covers the fewest points, upper left if it ties). A
 /// series name has the same colour in every panel (colours are given in
 /// order of first appearance over all panels). Points that a log axis
 /// cannot show (`≤ 0`, NaN, infinite) are left out. The parent folders of
@@ -503,15 +581,32 @@ pub fn plot_log_log_panels(
             if x_lo > x_hi {
                 (x_lo, x_hi, y_lo, y_hi) = (1.0, 10.0, 1.0, 10.0);
             }
+            let (x_range, y_range) = (log_range(x_lo, x_hi), log_range(y_lo, y_hi));
+            let all_points: Vec<(f64, f64)> = panel
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().copied().filter(|p| drawable(p)))
+                .collect();
+            // The plotting area is about 530 × 350 of the 620 × 440 pixels of a panel.
+            let size = legend_size(
+                panel.series.iter().map(|s| s.name.as_str()),
+                530.0,
+                350.0,
+                12.0,
+            );
+            let legend = legend_position(
+                &all_points,
+                &x_range,
+                &y_range,
+                size,
+                SeriesLabelPosition::UpperLeft,
+            );
             let mut chart = ChartBuilder::on(&area)
                 .caption(&panel.title, ("sans-serif", 18))
                 .margin(12)
                 .x_label_area_size(40)
                 .y_label_area_size(64)
-                .build_cartesian_2d(
-                    log_range(x_lo, x_hi).log_scale(),
-                    log_range(y_lo, y_hi).log_scale(),
-                )?;
+                .build_cartesian_2d(x_range.clone().log_scale(), y_range.clone().log_scale())?;
             let (x_unit, y_unit) = (panel.x_unit, panel.y_unit);
             chart
                 .configure_mesh()
@@ -538,7 +633,7 @@ pub fn plot_log_log_panels(
             }
             chart
                 .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
+                .position(legend)
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 12))
@@ -620,6 +715,24 @@ mod tests {
         let path = scratch("empty.svg");
         plot_error_vs_seconds(&path, "empty", "x", "y", &[]).unwrap();
         assert!(std::fs::read_to_string(&path).unwrap().contains("</svg>"));
+    }
+
+    #[test]
+    fn the_legend_goes_where_it_covers_the_fewest_points() {
+        let (x, y, size) = (1.0..1e4, 1.0..1e4, (0.3, 0.3));
+        let upper = SeriesLabelPosition::UpperRight;
+        let upper_right = [(5e3, 5e3), (6e3, 7e3)];
+        let place = legend_position(&upper_right, &x, &y, size, upper.clone());
+        assert_eq!(place, SeriesLabelPosition::UpperLeft);
+        // Every corner taken: the middle of a side.
+        let corners = [(2.0, 2.0), (2.0, 5e3), (5e3, 2.0), (5e3, 5e3)];
+        let place = legend_position(&corners, &x, &y, size, upper.clone());
+        assert_eq!(place, SeriesLabelPosition::UpperMiddle);
+        // A tie keeps the preferred place.
+        let centre = [(100.0, 100.0)];
+        let place = legend_position(&centre, &x, &y, size, SeriesLabelPosition::LowerLeft);
+        assert_eq!(place, SeriesLabelPosition::LowerLeft);
+        assert!(legend_size(["a", "bbbb"].into_iter(), 800.0, 480.0, 14.0).1 > 0.05);
     }
 
     #[test]

@@ -1,11 +1,12 @@
-//! # The fast square root the chapter attributes to Lalonde
+//! # The fast (inverse) square root from the bits of a float
 //!
 //! Every lighting equation of the section needs unit vectors, and a unit
-//! vector costs a square root: `l = (p_light − p)/|p_light − p|`. Renderers of
-//! the 1990s could not afford an exact one per pixel and per light, and the
-//! graphics literature collected fast approximations. Lalonde and Dawson's
-//! Graphics Gems square root (1990) looks the answer up in a table indexed by
-//! the float's exponent and leading mantissa bits; its best-known descendant,
+//! vector costs a square root: `l = (p_light − p)/|p_light − p|`, or the
+//! `√(N·N)·√(L·L)` of Eq. (5.5). Renderers of the 1990s could not afford an
+//! exact one per pixel and per light, and the graphics literature collected
+//! fast approximations. Lalonde and Dawson's Graphics Gems square root (1990),
+//! which the chapter cites, looks the answer up in a table indexed by the
+//! float's exponent and leading mantissa bits ([`crate::sqrt_table`]); its best-known descendant,
 //! shipped in Quake III (1999) and analysed by Lomont (2003), needs no table
 //! at all. Both rest on one fact: **the bits of a positive float, read as an
 //! integer, are roughly a scaled and shifted `log₂` of its value.** So

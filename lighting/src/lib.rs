@@ -15,8 +15,13 @@
 //! | [`local`] | the sum over many lights, with and without shadows | (5.12)-(5.13), (5.15)-(5.16) | |
 //! | [`whitted`] | Whitted's global model | (5.14) | |
 //! | [`optics`] | the reflection and refraction directions (Snell's law) | (5.10) | |
-//! | [`fast_sqrt`] | the fast (inverse) square root the chapter attributes to Lalonde | | `chart_sqrt` |
-//! | [`brdf`] | 5.1.5: physically based BRDFs (normalised Blinn-Phong, Cook-Torrance) | | |
+//! | [`fast_sqrt`] | the bit-trick (inverse) square root with Newton steps (Quake III, Lomont) | (5.5) | `chart_sqrt` |
+//! | [`sqrt_table`] | Lalonde and Dawson's table-lookup square root, which the chapter cites | (5.5) | `chart_sqrt` |
+//! | [`brdf`] | 5.1.5: physically based BRDFs (normalised Blinn-Phong, Cook-Torrance), the white furnace, the error of a representation | | |
+//! | [`ward`] | 5.1.5: Ward's anisotropic BRDF (brushed metal, the chapter's silk) and its three normalisations | | `ward_anisotropic` |
+//! | [`brdf_table`] | 5.1.5: a data-driven BRDF, a table over Rusinkiewicz's half and difference angles | | `fig5_11_brdf_representations`, `chart_brdf` |
+//! | [`separable`] | 5.1.5: Kautz and McCool's separable approximation (the SVD of a table) | | `fig5_11_brdf_representations`, `chart_brdf` |
+//! | [`sh_lobe`] | 5.1.5: spherical harmonics of a lobe, and the window that stops their ringing | | `fig5_11_brdf_representations`, `chart_brdf` |
 //! | [`sphere_view`] | the analytic sphere every lighting figure shades | | |
 //! | [`output`] | where output goes (found at run time), files written whole or not at all, PNG | | |
 //! | [`random`] | SplitMix64, the one seeded generator of the workspace | | |
@@ -49,14 +54,14 @@ pub mod optics;
 pub mod phong;
 pub mod whitted;
 
+pub mod fast_sqrt;
+pub mod sqrt_table;
+
 pub mod brdf;
 pub mod brdf_table;
 pub mod separable;
 pub mod sh_lobe;
 pub mod ward;
-
-pub mod fast_sqrt;
-pub mod sqrt_table;
 
 pub mod chart;
 pub mod figure;

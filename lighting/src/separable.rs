@@ -81,6 +81,7 @@ pub struct SeparableBrdf {
 }
 
 impl SeparableBrdf {
+    // ANCHOR: factorize
     /// The first `terms` terms of the SVD of `table` seen as an
     /// `r₀ × (r₁·r₂)` matrix (at most `r₀` terms exist; more are ignored).
     pub fn factorize(table: &BrdfTable, terms: usize) -> SeparableBrdf {
@@ -91,7 +92,9 @@ impl SeparableBrdf {
             .values()
             .iter()
             .enumerate()
-            .map(|(index, &f)| f64::from(f) * node_cosines(table.parameterization(), table.resolution(), index))
+            .map(|(index, &f)| {
+                f64::from(f) * node_cosines(table.parameterization(), table.resolution(), index)
+            })
             .collect();
         let row = |i: usize| &m[i * columns..(i + 1) * columns];
         // The Gram matrix M·Mᵀ, r₀ × r₀.
@@ -129,6 +132,7 @@ impl SeparableBrdf {
             singular_values,
         }
     }
+    // ANCHOR_END: factorize
 
     /// Every singular value `σ₀ ≥ σ₁ ≥ ...` of the table's matrix (all `r₀`,
     /// not only the kept ones): the error of keeping `K` terms is

@@ -61,6 +61,10 @@ pub struct ZonalLobe {
     window: Window,
     /// `(2l+1)/(4π) · w_l · c_l`, the weights of `P_l` in the sum.
     weights: Vec<f32>,
+    /// Bonnet's factors `((2l+1)/(l+1), l/(l+1))` for `l = 1 ... L`: with a
+    /// division per order instead, [`ShCookTorrance`] took 203 ns per
+    /// evaluation at order 32 against 111 ns (measured by `chart_brdf`).
+    recurrence: Vec<(f32, f32)>,
 }
 
 impl ZonalLobe {
@@ -104,10 +108,17 @@ impl ZonalLobe {
                 ((2 * l + 1) as f64 / (4.0 * PI) * w * c) as f32
             })
             .collect();
+        let recurrence = (1..=order.max(1))
+            .map(|l| {
+                let l = l as f32;
+                ((2.0 * l + 1.0) / (l + 1.0), l / (l + 1.0))
+            })
+            .collect();
         ZonalLobe {
             coefficients,
             window,
             weights,
+            recurrence,
         }
     }
 
@@ -126,21 +137,22 @@ impl ZonalLobe {
         self.window
     }
 
+    // ANCHOR: zonal_eval
     /// The series at `μ` = `cos_theta` ∈ `[−1, 1]`: `Σ_l weight_l · P_l(μ)`,
     /// with Bonnet's recurrence `(l+1) P_{l+1} = (2l+1) μ P_l − l P_{l−1}`
-    /// (`O(L)`, stable upwards). Can be negative (module doc).
+    /// (`O(L)`, stable upwards), its factors precomputed. Can be negative
+    /// (module doc).
     pub fn eval(&self, cos_theta: f32) -> f32 {
         let mu = cos_theta;
         let (mut p_prev, mut p) = (1.0f32, mu);
         let mut sum = self.weights[0];
-        for (l, &w) in self.weights.iter().enumerate().skip(1) {
+        for (&w, &(a, b)) in self.weights[1..].iter().zip(&self.recurrence) {
             sum += w * p;
-            let l = l as f32;
-            let p_next = ((2.0 * l + 1.0) * mu * p - l * p_prev) / (l + 1.0);
-            (p_prev, p) = (p, p_next);
+            (p_prev, p) = (p, a * mu * p - b * p_prev);
         }
         sum
     }
+    // ANCHOR_END: zonal_eval
 }
 
 /// `P_0(μ) ... P_L(μ)` into `p` (length `L + 1`), by Bonnet's recurrence in `f64`.

@@ -69,3 +69,56 @@ pub fn render_sphere(
     }
     image
 }
+
+/// Renders the unit sphere lit by one directional light through a BRDF (5.1.5).
+///
+/// Each point gets the radiance `L = E · f(l, v) · max(0, n·l)` (grey) for
+/// the irradiance `E` = `irradiance` of a light in direction `to_light`
+/// (unit length, pointing *towards* the light), with `v` = +z, on a black
+/// background. The reflection integral of [`crate::brdf`] with a single
+/// distant light.
+///
+/// ```
+/// use lighting::brdf::Lambertian;
+/// use lighting::sphere_view::render_brdf;
+/// use lighting::Vec3;
+/// let img = render_brdf(16, &Lambertian { k_d: 1.0 }, Vec3::Z, std::f32::consts::PI);
+/// assert!((img.get_pixel(8, 8)[0] - 1.0).abs() < 0.05); // E·(1/π)·cos 0 with E = π
+/// ```
+pub fn render_brdf<B: crate::brdf::Brdf + ?Sized>(
+    size: u32,
+    brdf: &B,
+    to_light: Vec3,
+    irradiance: f32,
+) -> LinearImage {
+    render_sphere(size, Color::ZERO, |p| {
+        let cos_l = p.normal.dot(to_light).max(0.0);
+        Color::splat(irradiance * brdf.eval(p.normal, to_light, p.to_viewer) * cos_l)
+    })
+}
+
+/// The relative RMS difference of two images of the same size, all channels:
+/// `√(Σ (a − b)² / Σ b²)`, with `b` the reference (0 if `b` is black).
+///
+/// ```
+/// use lighting::sphere_view::{relative_rms_difference, render_sphere};
+/// use lighting::Vec3;
+/// let a = render_sphere(8, Vec3::ZERO, |_| Vec3::splat(0.5));
+/// let b = render_sphere(8, Vec3::ZERO, |_| Vec3::splat(0.4));
+/// assert!((relative_rms_difference(&a, &b) - 0.25).abs() < 1e-6);
+/// ```
+pub fn relative_rms_difference(image: &LinearImage, reference: &LinearImage) -> f64 {
+    let (mut difference, mut norm) = (0.0f64, 0.0f64);
+    for (a, b) in image.pixels().zip(reference.pixels()) {
+        for c in 0..3 {
+            let (a, b) = (f64::from(a[c]), f64::from(b[c]));
+            difference += (a - b) * (a - b);
+            norm += b * b;
+        }
+    }
+    if norm == 0.0 {
+        0.0
+    } else {
+        (difference / norm).sqrt()
+    }
+}

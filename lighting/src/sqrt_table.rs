@@ -88,6 +88,7 @@ impl SqrtTable {
         table
     }
 
+    // ANCHOR: build
     /// Fills the table with `entry(a, b)` for each cell `[a, b)` of `[1, 4)`.
     fn build(bits: u32, entry: impl Fn(f64, f64) -> f64) -> SqrtTable {
         assert!(
@@ -108,6 +109,7 @@ impl SqrtTable {
             .collect();
         SqrtTable { bits, mantissas }
     }
+    // ANCHOR_END: build
 
     /// The number of mantissa bits `p` that index the table.
     pub fn bits(&self) -> u32 {
@@ -139,6 +141,7 @@ impl SqrtTable {
         1.0 - (1.0 - w) / (1.0 + w).sqrt()
     }
 
+    // ANCHOR: table_sqrt
     /// `√x` by one table lookup, for positive normal `x` (module doc).
     ///
     /// `x = ±0` gives `+0` (one branch, as in the published code). What it
@@ -159,4 +162,5 @@ impl SqrtTable {
         let exponent = ((e >> 1) + 127) as u32; // ⌊e/2⌋, arithmetic shift
         f32::from_bits((exponent << 23) | self.mantissas[index as usize])
     }
+    // ANCHOR_END: table_sqrt
 }

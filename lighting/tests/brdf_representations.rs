@@ -110,7 +110,10 @@ proptest! {
 fn small_representations() -> Vec<(&'static str, Box<dyn Brdf>)> {
     let half = table(Parameterization::HalfDifferenceSqrt, 8);
     vec![
-        ("table (θ_i, θ_o, Δφ)", Box::new(table(Parameterization::IncidentOutgoing, 8))),
+        (
+            "table (θ_i, θ_o, Δφ)",
+            Box::new(table(Parameterization::IncidentOutgoing, 8)),
+        ),
         ("separable", Box::new(SeparableBrdf::factorize(&half, 2))),
         ("table (√θ_h, θ_d, φ_d)", Box::new(half)),
         ("SH", Box::new(ShCookTorrance::new(MODEL, 8, Window::None))),
@@ -219,7 +222,12 @@ fn one_term_is_close_in_half_difference_angles_and_far_in_incident_outgoing_ones
     let (e_chapter, e_half) = (error(&chapter), error(&half));
     assert!(e_chapter > 5.0 * e_half, "{e_chapter} vs {e_half}");
     let ratio = |s: &SeparableBrdf| s.singular_values()[1] / s.singular_values()[0];
-    assert!(ratio(&chapter) > 0.4 && ratio(&half) < 0.05, "{} vs {}", ratio(&chapter), ratio(&half));
+    assert!(
+        ratio(&chapter) > 0.4 && ratio(&half) < 0.05,
+        "{} vs {}",
+        ratio(&chapter),
+        ratio(&half)
+    );
 }
 
 #[test]
@@ -290,7 +298,11 @@ fn a_polynomial_lobe_of_degree_at_most_the_order_is_reproduced() {
     let zonal = ZonalLobe::project(lobe, 3, Window::None, true);
     for mu in [-1.0f32, -0.4, 0.0, 0.3, 0.9, 1.0] {
         let exact = lobe(f64::from(mu)) as f32;
-        assert!((zonal.eval(mu) - exact).abs() < 1e-5, "{mu}: {} vs {exact}", zonal.eval(mu));
+        assert!(
+            (zonal.eval(mu) - exact).abs() < 1e-5,
+            "{mu}: {} vs {exact}",
+            zonal.eval(mu)
+        );
     }
     // The degree-4 term is missing at order 3, so μ⁴ is not reproduced.
     let quartic = ZonalLobe::project(|mu| mu.powi(4), 3, Window::None, true);
@@ -307,7 +319,11 @@ fn the_first_order_coefficient_of_the_ggx_lobe_is_its_projected_area_one() {
             Window::None,
             false,
         );
-        assert!((z.coefficients()[1] - 1.0).abs() < 1e-4, "α = {alpha}: {}", z.coefficients()[1]);
+        assert!(
+            (z.coefficients()[1] - 1.0).abs() < 1e-4,
+            "α = {alpha}: {}",
+            z.coefficients()[1]
+        );
     }
 }
 
@@ -322,7 +338,11 @@ fn parseval_gives_the_truncation_error_and_it_never_grows_with_the_order() {
         let mut direct = 0.0;
         for i in 0..steps {
             let theta = (i as f64 + 0.5) * PI / steps as f64;
-            let g = if theta < PI / 2.0 { ggx(theta.cos()) } else { 0.0 };
+            let g = if theta < PI / 2.0 {
+                ggx(theta.cos())
+            } else {
+                0.0
+            };
             let d = g - f64::from(truncated.eval(theta.cos() as f32));
             direct += d * d * 2.0 * PI * theta.sin() * PI / steps as f64;
         }
@@ -331,7 +351,10 @@ fn parseval_gives_the_truncation_error_and_it_never_grows_with_the_order() {
             .enumerate()
             .map(|(k, c)| (2 * (order + 1 + k) + 1) as f64 / (4.0 * PI) * c * c)
             .sum();
-        assert!((direct - tail).abs() < 1e-3 * tail + 1e-6, "L = {order}: {direct} vs {tail}");
+        assert!(
+            (direct - tail).abs() < 1e-3 * tail + 1e-6,
+            "L = {order}: {direct} vs {tail}"
+        );
         assert!(direct < previous, "L = {order}");
         previous = direct;
     }
@@ -355,7 +378,10 @@ fn a_truncated_series_of_a_sharp_lobe_rings_below_zero_and_hanns_window_removes_
         let (lo_hann, _) = range(&ZonalLobe::project(ggx, order, Window::Hann, false));
         assert!(lo_plain < -0.008 * peak, "order {order}: {lo_plain}");
         assert!(lo_hann > -0.0002 * peak, "order {order}: {lo_hann}");
-        assert!(lo_plain.abs() > 50.0 * lo_hann.min(0.0).abs(), "order {order}");
+        assert!(
+            lo_plain.abs() > 50.0 * lo_hann.min(0.0).abs(),
+            "order {order}"
+        );
     }
 }
 
@@ -365,13 +391,17 @@ fn the_window_buys_its_smoothness_with_accuracy() {
     for order in [8usize, 16, 32] {
         let plain = error(&ShCookTorrance::new(MODEL, order, Window::None));
         let hann = error(&ShCookTorrance::new(MODEL, order, Window::Hann));
-        assert!(hann > 1.2 * plain, "order {order}: Hann {hann}, plain {plain}");
+        assert!(
+            hann > 1.2 * plain,
+            "order {order}: Hann {hann}, plain {plain}"
+        );
     }
 }
 
 #[test]
 fn the_error_of_the_series_falls_with_the_order_to_below_a_thousandth_at_64() {
-    let errors = [8usize, 16, 32, 64].map(|order| error(&ShCookTorrance::new(MODEL, order, Window::None)));
+    let errors =
+        [8usize, 16, 32, 64].map(|order| error(&ShCookTorrance::new(MODEL, order, Window::None)));
     for pair in errors.windows(2) {
         assert!(pair[1] < pair[0] / 2.0, "{errors:?}");
     }

@@ -17,7 +17,10 @@ fn the_minimax_table_meets_its_bound_to_within_one_percent_for_every_size() {
         assert_eq!(table.len(), 2 << bits);
         let (e, bound) = (measured(&table), SqrtTable::error_bound(bits));
         assert!(e <= bound, "{bits} bits: {e:e} > {bound:e}");
-        assert!(e >= 0.99 * bound, "{bits} bits: bound {bound:e} is loose, measured {e:e}");
+        assert!(
+            e >= 0.99 * bound,
+            "{bits} bits: bound {bound:e} is loose, measured {e:e}"
+        );
     }
 }
 
@@ -31,7 +34,10 @@ fn the_published_table_meets_its_bound_for_every_size() {
             SqrtTable::graphics_gems_error_bound(bits),
         );
         assert!(e <= bound, "{bits} bits: {e:e} > {bound:e}");
-        assert!(e >= 0.9 * bound, "{bits} bits: bound {bound:e} is loose, measured {e:e}");
+        assert!(
+            e >= 0.9 * bound,
+            "{bits} bits: bound {bound:e} is loose, measured {e:e}"
+        );
     }
 }
 

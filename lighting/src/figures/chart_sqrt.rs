@@ -5,14 +5,20 @@
 //! in `[1, 4)` (which is the error over all positive normal floats) against
 //! an `f64` reference, and the time per call over an array of 16 384 inputs
 //! (median of 21 runs, `std::hint::black_box` around the data). Methods:
-//! `f32::sqrt`, `1/f32::sqrt`, and the bit trick `fast_inv_sqrt` and
-//! `fast_sqrt` with 0, 1 and 2 Newton steps (the point labels).
+//! `f32::sqrt`, `1/f32::sqrt`, the bit trick `fast_inv_sqrt` and
+//! `fast_sqrt` with 0, 1 and 2 Newton steps (the point labels), and
+//! Lalonde and Dawson's table lookup (`sqrt_table`) indexed by `p` = 4, 7,
+//! 10, 13 and 16 mantissa bits (the point labels; tables of `2^(p+1)`
+//! entries, 128 B to 512 KiB), as published (`graphics_gems`) and with the
+//! minimax entries (`new`).
 //!
 //! What to look for: each Newton step buys about three more correct digits
 //! (3.4e-2, 1.8e-3, 4.7e-6) for a fraction of a nanosecond. The exact
 //! hardware square root sits at the bottom of the chart at about the cost of
 //! two Newton steps: on a modern CPU the trick only pays when a few percent
-//! of error is acceptable. Times depend on the machine (and on a shared
+//! of error is acceptable. The tables gain one bit per doubling where a
+//! Newton step doubles the digits, and their time grows once the table
+//! leaves the cache. Times depend on the machine (and on a shared
 //! machine, on its load) and on the compiler's vectorisation of each loop;
 //! the errors do not.
 //!
@@ -26,6 +32,7 @@ use crate::fast_sqrt::{
     max_relative_error,
 };
 use crate::figure::{Figure, FigureOutput};
+use crate::sqrt_table::SqrtTable;
 use std::error::Error;
 use std::hint::black_box;
 use std::path::Path;
@@ -37,9 +44,10 @@ pub const FIGURE: Figure = Figure {
     name: "chart_sqrt",
     label: "Chart 5.1.1",
     caption: "Maximum relative error against time per call of f32::sqrt, \
-    1/f32::sqrt and the fast (inverse) square root with 0, 1 and 2 Newton steps \
-    (point labels), log-log. Each step gains about three digits; the exact hardware \
-    square root costs about as much as two steps.",
+    1/f32::sqrt, the fast (inverse) square root with 0, 1 and 2 Newton steps, and Lalonde \
+    and Dawson's table lookup indexed by 4 to 16 mantissa bits, as published and with \
+    minimax entries (point labels: steps or bits), log-log. Each Newton step gains about \
+    three digits, each table bit one bit.",
     render,
 };
 
@@ -129,11 +137,34 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         ));
     }
 
+    for bits in [4u32, 7, 10, 13, 16] {
+        let tables = [
+            (
+                "sqrt_table",
+                SqrtTable::new(bits),
+                SqrtTable::error_bound(bits),
+            ),
+            (
+                "sqrt_table (Graphics Gems)",
+                SqrtTable::graphics_gems(bits),
+                SqrtTable::graphics_gems_error_bound(bits),
+            ),
+        ];
+        for (name, table, bound) in tables {
+            let error = max_relative_error(|x| table.sqrt(x), f64::sqrt);
+            if error > bound {
+                return Err(format!("{name} ({bits} bits): {error:e} exceeds {bound:e}").into());
+            }
+            let seconds = seconds_per_call(&inputs, |x| table.sqrt(x));
+            rows.push(Measurement::new(name, bits.to_string(), error, seconds));
+        }
+    }
+
     let svg = out_dir.join("chart_sqrt.svg");
     let csv = out_dir.join("chart_sqrt.csv");
     plot_error_vs_seconds(
         &svg,
-        "Square roots: error against time (labels: Newton steps)",
+        "Square roots: error against time (labels: Newton steps or table bits)",
         "time per call",
         "maximum relative error",
         &rows,
