@@ -30,8 +30,9 @@
 //! slice `θ_h < α` of the table; a table uniform in `θ_h` puts few nodes
 //! there and blurs the highlight away at low resolution. Matusik et al.
 //! index `θ_h` by `√(θ_h/(π/2))` instead ([`Parameterization::HalfDifferenceSqrt`]),
-//! which puts half the nodes within `θ_h < 22.5°`; at the same size the
-//! error drops several times (`tests/brdf_representations.rs`). The
+//! which puts half the nodes within `θ_h < 22.5°`; at the same size (16³)
+//! the error falls from 9.9 % to 4.7 % for the model of Fig. 5.11
+//! (`tests/brdf_representations.rs`). The
 //! chapter's own parameterisation by incident and outgoing angles
 //! ([`Parameterization::IncidentOutgoing`]) is the case the separable
 //! approximation of [`crate::separable`] shows failing.
@@ -110,6 +111,22 @@ impl Parameterization {
                 [u_h, angle(l.dot(h)) / FRAC_PI_2, phi_d / FRAC_PI_2]
             } // ANCHOR_END: half_difference
         }
+    }
+
+    /// [`Parameterization::coordinates`] of `(l, v)`, or `None` when either
+    /// is on or below the horizon (`n·l ≤ 0` or `n·v ≤ 0`), where a BRDF is 0:
+    /// the first step of every tabulated BRDF's `eval`.
+    pub fn coordinates_above_horizon(
+        self,
+        normal: Vec3,
+        to_light: Vec3,
+        to_viewer: Vec3,
+    ) -> Option<[f32; 3]> {
+        crate::brdf::debug_assert_unit(normal, to_light, to_viewer);
+        if normal.dot(to_light) <= 0.0 || normal.dot(to_viewer) <= 0.0 {
+            return None;
+        }
+        Some(self.coordinates(normal, to_light, to_viewer))
     }
 
     /// The directions `(l, v)`, above the surface `+z` (the tangent `+x`),
@@ -257,13 +274,8 @@ pub(crate) fn grid_cell(u: f32, r: usize) -> (usize, f32) {
 
 impl Brdf for BrdfTable {
     fn eval(&self, normal: Vec3, to_light: Vec3, to_viewer: Vec3) -> f32 {
-        crate::brdf::debug_assert_unit(normal, to_light, to_viewer);
-        if normal.dot(to_light) <= 0.0 || normal.dot(to_viewer) <= 0.0 {
-            return 0.0;
-        }
-        let u = self
-            .parameterization
-            .coordinates(normal, to_light, to_viewer);
-        self.interpolate(u)
+        self.parameterization
+            .coordinates_above_horizon(normal, to_light, to_viewer)
+            .map_or(0.0, |u| self.interpolate(u))
     }
 }

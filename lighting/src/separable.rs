@@ -190,13 +190,12 @@ impl SeparableBrdf {
 
 impl Brdf for SeparableBrdf {
     fn eval(&self, normal: Vec3, to_light: Vec3, to_viewer: Vec3) -> f32 {
-        crate::brdf::debug_assert_unit(normal, to_light, to_viewer);
-        if normal.dot(to_light) <= 0.0 || normal.dot(to_viewer) <= 0.0 {
-            return 0.0;
-        }
-        let u = self
+        let Some(u) = self
             .parameterization
-            .coordinates(normal, to_light, to_viewer);
+            .coordinates_above_horizon(normal, to_light, to_viewer)
+        else {
+            return 0.0;
+        };
         let cosines = normal.dot(to_light) * normal.dot(to_viewer);
         (self.sum_of_terms(u) / cosines).max(0.0)
     }

@@ -19,8 +19,9 @@
 //! series; `G₂` and `F` stay exact, so the error is the lobe's alone.
 //!
 //! **Where it fails, and the remedy.** A truncated series of a sharp peak
-//! rings (Gibbs): it overshoots, and around the peak it goes negative, a
-//! BRDF below zero that draws dark rings round the highlight (Fig. 5.11).
+//! rings (Gibbs): it swings above and below the lobe far from the peak, and
+//! goes negative, a BRDF below zero; on a sphere the swings are bright and
+//! dark rings all round the highlight (Fig. 5.11).
 //! The standard remedy is to taper the coefficients with a window, here
 //! Hann's `w_l = (1 + cos(π l/(L+1)))/2` (Sloan, "Stupid spherical harmonics
 //! tricks", 2008): the rings almost vanish, for a wider, lower highlight, so

@@ -28,7 +28,8 @@ use crate::Vec3;
 use crate::brdf::{Brdf, cosine_weighted_pairs, relative_rms_error};
 use crate::brdf_table::{BrdfTable, Parameterization};
 use crate::chart::{
-    AxisUnit, Measurement, Panel, Series, plot_error_vs_seconds, plot_log_log_panels, write_csv,
+    AxisUnit, Measurement, Panel, Series, describe_pareto_front, plot_error_vs_seconds,
+    plot_log_log_panels, write_csv,
 };
 use crate::figure::{Figure, FigureOutput};
 use crate::figures::fig5_11_brdf_representations::MODEL;
@@ -98,7 +99,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         coefficients,
     };
 
-    // k_d, k_s, α and F0.
+    // k_d, k_s, α and F0. The model comes first (`rows[0]`).
     let mut points = vec![measure(
         "Cook-Torrance (analytic)",
         String::new(),
@@ -201,7 +202,8 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         format!("{what} {:.2} % at {ns:.0} ns", 100.0 * e)
     };
     let measured = format!(
-        "Analytic model {:.0} ns per evaluation; {}; {}; {}; {}.",
+        "Analytic model {:.0} ns per evaluation; {}; {}; {}; {}. \
+        Among the representations, not beaten on both counts, fastest first: {}.",
         find("Cook-Torrance (analytic)", "").1,
         describe(
             "table (√θ_h, θ_d, φ_d)",
@@ -215,6 +217,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
             "one term in (θ_i | θ_o, Δφ)"
         ),
         describe("SH of D", "32", "SH of D to order 32"),
+        describe_pareto_front(&rows[1..]),
     );
     Ok(FigureOutput {
         files: vec![svg, csv, coefficients_svg],

@@ -18,7 +18,9 @@
 //! two Newton steps: on a modern CPU the trick only pays when a few percent
 //! of error is acceptable. The tables gain one bit per doubling where a
 //! Newton step doubles the digits, and their time grows once the table
-//! leaves the cache. Times depend on the machine (and on a shared
+//! leaves the cache; the lookup, the method the chapter cites, was the
+//! slowest of all on the authors' machine (several times `f32::sqrt`),
+//! most likely because a loop of lookups does not vectorise. Times depend on the machine (and on a shared
 //! machine, on its load) and on the compiler's vectorisation of each loop;
 //! the errors do not.
 //!
@@ -26,7 +28,7 @@
 //! `out/lighting/chart_sqrt.svg` and `out/lighting/chart_sqrt.csv`
 //! (columns `method,param,error,seconds`; seconds per call).
 
-use crate::chart::{Measurement, plot_error_vs_seconds, write_csv};
+use crate::chart::{Measurement, describe_pareto_front, plot_error_vs_seconds, write_csv};
 use crate::fast_sqrt::{
     FAST_INV_SQRT_MAX_REL_ERROR, FAST_SQRT_MAX_REL_ERROR, fast_inv_sqrt, fast_sqrt,
     max_relative_error,
@@ -170,5 +172,11 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         &rows,
     )?;
     write_csv(&csv, &rows)?;
-    Ok(FigureOutput::files(vec![svg, csv]))
+    Ok(FigureOutput {
+        files: vec![svg, csv],
+        measured: format!(
+            "Not beaten on both counts (maximum relative error), fastest first: {}.",
+            describe_pareto_front(&rows)
+        ),
+    })
 }

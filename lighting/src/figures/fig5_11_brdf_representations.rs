@@ -16,9 +16,9 @@
 //!   `(θ_i | θ_o, Δφ)`, where one product cannot hold the highlight, then in
 //!   the half and difference angles `(√θ_h | θ_d, φ_d)`.
 //! - Row 3, spherical harmonics of the lobe (`sh_lobe`), the GGX `D` to
-//!   order 16 (17 coefficients): truncated, which rings into dark circles
-//!   around the highlight, then with Hann's window: no rings, a blurrier
-//!   highlight.
+//!   order 16 (17 coefficients): truncated, which rings into bright and
+//!   dark circles all over the sphere, then with Hann's window: no rings, a
+//!   blurrier highlight.
 //!
 //! The caption gives each panel's relative RMS error against the model's
 //! sphere, measured by the run.
