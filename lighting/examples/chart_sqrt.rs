@@ -20,9 +20,9 @@
 //! Newton step doubles the digits, and their time grows once the table
 //! leaves the cache; the lookup, the method the chapter cites, was the
 //! slowest of all on the authors' machine (several times `f32::sqrt`),
-//! most likely because a loop of lookups does not vectorise. Times depend on the machine (and on a shared
-//! machine, on its load) and on the compiler's vectorisation of each loop;
-//! the errors do not.
+//! most likely because a loop of lookups does not vectorise. Times depend
+//! on the machine (and on a shared machine, on its load) and on the
+//! compiler's vectorisation of each loop; the errors do not.
 //!
 //! `cargo run --release -p lighting --example chart_sqrt` writes
 //! `out/lighting/chart_sqrt.svg` and `out/lighting/chart_sqrt.csv`

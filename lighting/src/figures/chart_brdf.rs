@@ -1,7 +1,8 @@
 //! Chart: how wrong and how fast are the representations of a BRDF (5.1.5).
 //!
-//! Every representation of `brdf_table`, `separable` and `sh_lobe` stands in for the same analytic Cook-Torrance BRDF
-//! (GGX, α = 0.15, the model of Fig. 5.11). For each one at several
+//! Every representation of `brdf_table`, `separable` and `sh_lobe` stands
+//! in for the same analytic Cook-Torrance BRDF (GGX, α = 0.15, the model of
+//! Fig. 5.11). For each one at several
 //! budgets the chart plots its error against that model,
 //! `brdf::relative_rms_error` over 2¹⁸ cosine-weighted pairs of directions (the
 //! relative `L²` error of `f·cos θ_l·cos θ_v`), against its time per

@@ -12,11 +12,11 @@ pub mod fig5_09_phong;
 pub mod phong_terms;
 pub mod phong_vs_blinn;
 
+pub mod chart_sqrt;
+
 pub mod chart_brdf;
 pub mod fig5_11_brdf_representations;
 pub mod ward_anisotropic;
-
-pub mod chart_sqrt;
 
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
@@ -25,10 +25,10 @@ pub const ALL: &[Figure] = &[
     fig5_09_phong::FIGURE,
     phong_terms::FIGURE,
     phong_vs_blinn::FIGURE,
+    chart_sqrt::FIGURE,
     ward_anisotropic::FIGURE,
     fig5_11_brdf_representations::FIGURE,
     chart_brdf::FIGURE,
-    chart_sqrt::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures (none in this section).
