@@ -15,9 +15,11 @@
 //! `ρ(v)` (times the furnace's radiance) at the angle between its normal and
 //! the view. A surface that conserves energy is never brighter than the
 //! background. The original darkens towards the rim (it loses energy at
-//! grazing angles), Dür's glows brighter than the background there (it
-//! creates energy), the bounded one fades into the background without
-//! passing it. The caption gives the three albedos at 85°, measured by the run.
+//! grazing angles); Dür's passes the background only in a ring a pixel or
+//! two wide at the very rim, where the view grazes the surface and its
+//! albedo climbs without bound (it creates energy); the bounded one fades
+//! into the background without passing it. The caption gives the three
+//! albedos at 85°, measured by the run.
 //!
 //! `cargo run --release -p lighting --example ward_anisotropic` writes
 //! `out/lighting/ward_anisotropic.png`.
