@@ -10,17 +10,24 @@ fn measured(table: &SqrtTable) -> f64 {
     max_relative_error(|x| table.sqrt(x), f64::sqrt)
 }
 
+/// Asserts that the table of `bits` index bits has `2^(bits+1)` entries and
+/// a measured error at most `bound`, and at least `tightness·bound` (the
+/// bound is not loose).
+fn assert_meets_bound(table: &SqrtTable, bits: u32, bound: f64, tightness: f64) {
+    assert_eq!(table.len(), 2 << bits);
+    let e = measured(table);
+    assert!(e <= bound, "{bits} bits: {e:e} > {bound:e}");
+    assert!(
+        e >= tightness * bound,
+        "{bits} bits: bound {bound:e} is loose, measured {e:e}"
+    );
+}
+
 #[test]
 fn the_minimax_table_meets_its_bound_to_within_one_percent_for_every_size() {
     for bits in [0u32, 4, 7, 10, 13, 16] {
-        let table = SqrtTable::new(bits);
-        assert_eq!(table.len(), 2 << bits);
-        let (e, bound) = (measured(&table), SqrtTable::error_bound(bits));
-        assert!(e <= bound, "{bits} bits: {e:e} > {bound:e}");
-        assert!(
-            e >= 0.99 * bound,
-            "{bits} bits: bound {bound:e} is loose, measured {e:e}"
-        );
+        let bound = SqrtTable::error_bound(bits);
+        assert_meets_bound(&SqrtTable::new(bits), bits, bound, 0.99);
     }
 }
 
@@ -29,15 +36,8 @@ fn the_published_table_meets_its_bound_for_every_size() {
     // Measured: 8.23e-2 (4 bits), 1.152e-2 (7 bits, the 256 entries of
     // Graphics Gems), 1.462e-3 (10), 1.829e-4 (13).
     for bits in [4u32, 7, 10, 13] {
-        let (e, bound) = (
-            measured(&SqrtTable::graphics_gems(bits)),
-            SqrtTable::graphics_gems_error_bound(bits),
-        );
-        assert!(e <= bound, "{bits} bits: {e:e} > {bound:e}");
-        assert!(
-            e >= 0.9 * bound,
-            "{bits} bits: bound {bound:e} is loose, measured {e:e}"
-        );
+        let bound = SqrtTable::graphics_gems_error_bound(bits);
+        assert_meets_bound(&SqrtTable::graphics_gems(bits), bits, bound, 0.9);
     }
 }
 
