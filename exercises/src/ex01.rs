@@ -1,12 +1,14 @@
 //! # Exercise 1: local versus global illumination
 //!
-//! **The problem.** The chapter asks what separates a *local* lighting model,
-//! which shades a point from the lights alone (Eq. (5.13)), from a *global*
-//! one, which also lets light arrive from the other surfaces of the scene
-//! (Whitted's model, Eq. (5.14), and radiosity). Show it: the same scene
-//! rendered once with each model, and the difference of the two images.
+//! **The question** (习题 1). How does a *local* lighting model, one that
+//! shades a point from the lights alone (Eq. (5.13)), differ from a
+//! *global* one, which also lets light arrive from the other surfaces of the
+//! scene (Whitted's model, Eq. (5.14), and radiosity)? Show the difference:
+//! render one scene with each model, and the difference of the two images.
 //!
-//! **The answer.** A local model needs, at a point, only the point itself
+//! **The answer.**
+// ANSWER: ex01
+//! A local model needs, at a point, only the point itself
 //! (P, N, V, the material) and the lights:
 //!
 //! ```text
@@ -47,6 +49,7 @@
 //! (`ex01_difference.png`, ×2) is exactly those two discs: what the local
 //! model leaves out. Light passed on *diffusely* (the red sphere tinting the
 //! floor beside it) is in neither image: that needs radiosity.
+// ANSWER_END: ex01
 //!
 //! ## Activity
 //!
@@ -132,6 +135,7 @@ impl LocalGlobal {
 /// # Panics
 /// If the scene file does not load.
 pub fn local_and_global(path: &Path, width: u32, height: u32) -> LocalGlobal {
+    // ANSWER: ex01
     let scene = crate::ex11::scene_at_size(path, width, height).expect("the scene parses");
     let base = path.parent().unwrap_or(Path::new("."));
     let mut scene: Scene = scene
@@ -164,6 +168,7 @@ pub fn local_and_global(path: &Path, width: u32, height: u32) -> LocalGlobal {
         difference,
         primary_object,
     }
+    // ANSWER_END: ex01
 }
 
 /// Writes `local | global | difference ×2` side by side as `out/exercises/ex01_local_global.png`, and the difference alone.

@@ -1,11 +1,13 @@
 //! # Exercise 2: shading a mesh, flat, Gouraud or Phong
 //!
-//! **Problem.** A polygon mesh approximates a curved surface. Shade it three
-//! ways: *flat* (one colour per polygon, from its face normal), *Gouraud*
-//! (the lighting model evaluated at the vertices, the colours interpolated
-//! across each polygon) and *Phong* (the normals interpolated and the
-//! lighting model evaluated at every pixel). What does each cost, what does
-//! each get wrong, and when do they agree?
+//! **The question** (习题 2). Compare Gouraud shading with Phong shading;
+//! here flat shading joins them. A polygon mesh stands in for a curved
+//! surface, and it can be shaded *flat* (one colour per polygon, from its
+//! face normal), with *Gouraud* (the lighting model at the vertices, the
+//! colours interpolated over each polygon) or with *Phong* (the normals
+//! interpolated, the lighting model at every pixel). What does each cost,
+//! what does each get wrong, and when do the three agree? Use the teapot of
+//! Figs. 5.12, 5.14 and 5.16.
 //!
 //! **Activity.** [`render_counted`] is the three methods of
 //! [`shading::shade::render`] again, step for step, with counters: how many
@@ -23,8 +25,8 @@
 //! brightest pixel of Phong's model minus Lambert's (the specular term
 //! alone), whose exact top is `K_s = 0.8`.
 //!
-//! **Answer** (measured by [`measure`]; the tests recompute every number):
-//!
+//! **The answer** (measured by [`measure`]; the tests recompute every number).
+// ANSWER: ex02
 //! The teapot has 2,304 triangles (48 of them of zero area, along the
 //! patches' collapsed edges) and 1,568 vertices; the image has 307,200
 //! pixels, of which it covers 79,353; the rasterizer shades 92,240
@@ -68,6 +70,7 @@
 //!   A point light near the triangle, or a near viewer with a highlight,
 //!   makes `L` or `V` vary, and then the three differ: flat shading cannot
 //!   follow the variation at all, Gouraud only linearly.
+// ANSWER_END: ex02
 //!
 //! See also: [`shading::flat`], [`shading::gouraud`],
 //! [`shading::phong_shading`]; exercise 5 ([`crate::ex05`]) for the nine
@@ -109,6 +112,7 @@ pub fn render_counted(
     mode: ShadingMode,
     target: &mut FrameBuffer<Color>,
 ) -> Counts {
+    // ANSWER: ex02
     let lighting = AtomicUsize::new(0);
     let fragments = AtomicUsize::new(0);
     let illuminate = |position: Vec3, normal: Vec3| {
@@ -182,6 +186,7 @@ pub fn render_counted(
         lighting_evaluations: lighting.into_inner(),
         fragments: fragments.into_inner(),
     }
+    // ANSWER_END: ex02
 }
 
 /// One method on the figures' teapot: what it cost and how far it is from the reference.
@@ -265,6 +270,7 @@ fn highlight(phong: &FrameBuffer<Color>, lambert: &FrameBuffer<Color>) -> f64 {
 /// assert_eq!(methods[1].counts.lighting_evaluations, workload.vertices); // Gouraud: one per vertex
 /// ```
 pub fn measure() -> (Workload, [Measurement; 3]) {
+    // ANSWER: ex02
     let coarse = fig5_12_flat::TeapotFigure::new(fig5_12_flat::N);
     let fine = fig5_12_flat::TeapotFigure {
         mesh: shading::teapot::teapot(16),
@@ -303,6 +309,7 @@ pub fn measure() -> (Workload, [Measurement; 3]) {
         reference_highlight: highlight(&reference, &reference_lambert),
     };
     (workload, methods)
+    // ANSWER_END: ex02
 }
 
 /// The largest difference, over pixels and channels, between two images of the same size.
@@ -355,6 +362,7 @@ pub fn planar_triangle_images(
     light: lighting::Light,
     model: LightingModel,
 ) -> [FrameBuffer<Color>; 3] {
+    // ANSWER: ex02
     let (mesh, camera) = planar_triangle(distance);
     let lights = [light];
     let scene = Scene {
@@ -373,6 +381,7 @@ pub fn planar_triangle_images(
         shading::shade::render(&scene, &camera, mode, &mut image);
         image
     })
+    // ANSWER_END: ex02
 }
 
 #[cfg(test)]

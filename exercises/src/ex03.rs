@@ -1,11 +1,13 @@
 //! # Exercise 3: vertex normals by averaging
 //!
-//! **Problem.** A mesh read from a file has positions and triangles but no
-//! normals, and Gouraud and Phong shading need one at every vertex. The
-//! chapter averages the normals of the faces that share the vertex
-//! (Fig. 5.13a). How close does that come to the true normal, does it
-//! matter how the faces are weighted (equally, by area, by the angle at the
-//! vertex), and how fast does the error fall as the mesh is refined?
+//! **The question** (习题 3). Take a sphere made of triangles, give each
+//! vertex a normal by the averaging of Fig. 5.13 (the normals of the faces
+//! around the vertex, summed), and compare the result with the sphere's
+//! exact normals. A mesh read from a file has positions and triangles but no
+//! normals, and Gouraud and Phong shading need one at every vertex. How close
+//! does the average come to the true normal, does it matter how the faces are
+//! weighted (equally, by area, by the angle at the vertex), and how fast does
+//! the error fall as the mesh is refined?
 //!
 //! **Activity.** On a unit sphere the true normal at `p` is `p`, so
 //! [`measure`] tessellates it ever finer (two ways: [`Tessellation`]),
@@ -14,7 +16,9 @@
 //! fits `error ∝ h^p` (`h` = the mean edge length) over the three finest
 //! levels. The tests below recompute every number in these tables.
 //!
-//! **Answer.** Errors in degrees (max / mean over the vertices):
+//! **The answer.**
+// ANSWER: ex03
+//! Errors in degrees (max / mean over the vertices):
 //!
 //! Latitude/longitude sphere, `n` stacks × `2n` slices:
 //!
@@ -74,6 +78,7 @@
 //! So for a smooth surface, averaging is accurate to a fraction of a degree
 //! once the edges are about a tenth of the radius, and angle weighting is
 //! the one to use: it does not care how a polygon was cut into triangles.
+// ANSWER_END: ex03
 //!
 //! See also: [`shading::vertex_normals`] (the averaging, Fig. 5.13a),
 //! [`shading::sphere`] (the meshes and their exact normals).
@@ -131,7 +136,9 @@ impl Tessellation {
 /// assert!((e - 45.0).abs() < 1e-12);
 /// ```
 pub fn angle_degrees(a: DVec3, b: DVec3) -> f64 {
+    // ANSWER: ex03
     a.cross(b).length().atan2(a.dot(b)).to_degrees()
+    // ANSWER_END: ex03
 }
 
 /// The maximum and mean angular error of one set of normals, in degrees.
@@ -152,6 +159,7 @@ pub struct AngularError {
 /// assert!(e.mean_degrees < e.max_degrees && e.max_degrees < 1.0);
 /// ```
 pub fn angular_error(sphere: &Mesh, weighting: NormalWeighting) -> AngularError {
+    // ANSWER: ex03
     let exact = sphere
         .normals
         .as_ref()
@@ -166,6 +174,7 @@ pub fn angular_error(sphere: &Mesh, weighting: NormalWeighting) -> AngularError 
         max_degrees: errors.iter().copied().fold(0.0, f64::max),
         mean_degrees: errors.iter().sum::<f64>() / errors.len() as f64,
     }
+    // ANSWER_END: ex03
 }
 
 /// The mean edge length `h` of a mesh: the tessellation's spacing.
@@ -202,6 +211,7 @@ pub const FIT_LEVELS: usize = 3;
 
 /// Measures every weighting on `tessellation` at levels `0..levels`.
 pub fn measure(tessellation: Tessellation, levels: u32) -> Vec<Measurement> {
+    // ANSWER: ex03
     let mut rows = vec![];
     for level in 0..levels {
         let sphere = tessellation.sphere(level);
@@ -217,6 +227,7 @@ pub fn measure(tessellation: Tessellation, levels: u32) -> Vec<Measurement> {
         }
     }
     rows
+    // ANSWER_END: ex03
 }
 
 /// The order `p` of `error ∝ h^p`: the least-squares slope of `log error` against `log h`.
@@ -226,6 +237,7 @@ pub fn measure(tessellation: Tessellation, levels: u32) -> Vec<Measurement> {
 /// assert!((p - 2.0).abs() < 1e-9);
 /// ```
 pub fn convergence_order(points: &[(f64, f64)]) -> f64 {
+    // ANSWER: ex03
     let n = points.len() as f64;
     let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().map(|(h, e)| (h.ln(), e.ln())).unzip();
     let mx = xs.iter().sum::<f64>() / n;
@@ -233,6 +245,7 @@ pub fn convergence_order(points: &[(f64, f64)]) -> f64 {
     let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
     let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
     sxy / sxx
+    // ANSWER_END: ex03
 }
 
 /// The convergence orders `p` of the maximum and mean errors of one weighting.
@@ -246,6 +259,7 @@ pub struct ConvergenceOrder {
 
 /// Fits `error ∝ h^p` to the [`FIT_LEVELS`] finest rows of `rows` with `weighting`.
 pub fn orders(rows: &[Measurement], weighting: NormalWeighting) -> ConvergenceOrder {
+    // ANSWER: ex03
     let mine: Vec<&Measurement> = rows.iter().filter(|r| r.weighting == weighting).collect();
     let finest = &mine[mine.len().saturating_sub(FIT_LEVELS)..];
     let fit = |error: fn(&AngularError) -> f64| {
@@ -260,6 +274,7 @@ pub fn orders(rows: &[Measurement], weighting: NormalWeighting) -> ConvergenceOr
         max: fit(|e| e.max_degrees),
         mean: fit(|e| e.mean_degrees),
     }
+    // ANSWER_END: ex03
 }
 
 #[cfg(test)]

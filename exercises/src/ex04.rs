@@ -1,11 +1,17 @@
 //! # Exercise 4: scan-line interpolation depends on orientation
 //!
-//! **Problem.** Gouraud shading interpolates the intensities at the vertices
-//! of a polygon along the scan lines: first down the edges, then across each
-//! span. Show that for a polygon with more than three vertices the result
-//! depends on how the polygon is oriented on the screen: the same polygon,
-//! turned, is shaded differently. Show that for a triangle it does not.
+//! **The question** (习题 4). Gouraud shading interpolates the intensities at
+//! the vertices of a polygon along the scan lines: first down the edges, then
+//! across each span (Fig. 5.13b). Derive the formula this gives for the
+//! intensity at a point inside the polygon, and show that it is bilinear.
+//! Then show what follows: for a polygon with more than three vertices the
+//! result depends on how the polygon is turned on the screen (the same
+//! polygon, turned, is shaded differently at the same point), and for a
+//! triangle it does not. [`square_at_centre`] and [`triangle_at_centroid`]
+//! are the two measurements, with [`shading::polygon`]'s interpolation.
 //!
+//! **The answer.**
+// ANSWER: ex04
 //! **The interpolation (Fig. 5.13b).** A scan line `y_s` crosses two edges of
 //! a convex polygon. On the edge from vertex 1 to vertex 2 the crossing is a
 //! fraction `t = (y_s − y_1)/(y_2 − y_1)` of the way down, and an intensity
@@ -64,6 +70,7 @@
 //! **Remedy.** Split polygons into triangles before shading (the rasterizer
 //! of [`shading::raster`] only draws triangles), or interpolate with a
 //! rotation-invariant scheme (mean value coordinates) for n-gons.
+// ANSWER_END: ex04
 //!
 //! See also: [`shading::raster`], whose `Interpolation::ScreenLinear` is the
 //! same interpolation on triangles.
@@ -91,6 +98,7 @@ pub const CENTRE: Vec2 = Vec2::new(50.0, 50.0);
 /// unturned, are `(30, 30)` (intensity 1), `(70, 30)`, `(70, 70)`, `(30, 70)`
 /// (intensity 0).
 pub fn square_at_centre(angle_degrees: f32) -> f32 {
+    // ANSWER: ex04
     let square = [
         Vec2::new(30.0, 30.0),
         Vec2::new(70.0, 30.0),
@@ -99,6 +107,7 @@ pub fn square_at_centre(angle_degrees: f32) -> f32 {
     ];
     let turned = rotate_about(&square, CENTRE, angle_degrees);
     scan_line_interpolate(&turned, &[1.0, 0.0, 0.0, 0.0], CENTRE).expect("the centre is inside")
+    // ANSWER_END: ex04
 }
 
 /// The intensity at the centroid of a triangle, by scan-line and by barycentric interpolation.
@@ -115,6 +124,7 @@ pub struct TriangleValues {
 /// The triangle, unturned, is `(30, 70)` (intensity 1), `(80, 60)`, `(45, 20)`
 /// (intensity 0): no edge horizontal, all three different lengths.
 pub fn triangle_at_centroid(angle_degrees: f32) -> TriangleValues {
+    // ANSWER: ex04
     let triangle = [
         Vec2::new(30.0, 70.0),
         Vec2::new(80.0, 60.0),
@@ -129,6 +139,7 @@ pub fn triangle_at_centroid(angle_degrees: f32) -> TriangleValues {
             .expect("the centroid is inside"),
         barycentric: l.dot(glam::Vec3::from(values)),
     }
+    // ANSWER_END: ex04
 }
 
 #[cfg(test)]

@@ -1,10 +1,11 @@
 //! # Exercise 5: Table 5.1, three shading methods by three lighting models
 //!
-//! **Problem.** Fill in Table 5.1: a sphere shaded with each of the three
-//! shading methods (flat, Gouraud, Phong) under each of the three lighting
-//! models (ambient, Lambert, Phong), nine images in all, and say what each
-//! combination keeps or loses (for example the highlight that Gouraud
-//! shading can miss).
+//! **The question** (习题 5). Shade a sphere made of triangles, drawn with
+//! the scan-line z-buffer, in every combination of Table 5.1: the three
+//! shading methods (flat, Gouraud, Phong) by the three lighting models
+//! (ambient, Lambert, Phong), nine images in all, and compare them: what
+//! does each combination keep or lose (for example the highlight that
+//! Gouraud shading can miss)?
 //!
 //! **Activity.** The nine images are the figure
 //! [`shading::figures::table5_1_shading_lighting`] (this module uses its
@@ -19,8 +20,8 @@
 //! there is nothing to shade). The errors are in linear RGB, unclamped, over
 //! the three channels; "peak" is the brightest pixel's mean of R, G, B.
 //!
-//! **Answer** (measured by [`measure`]; the tests recompute every claim):
-//!
+//! **The answer** (measured by [`measure`]; the tests recompute every claim).
+// ANSWER: ex05
 //! RMSE against the exact sphere, over the 19,688 pixels the mesh covers:
 //!
 //! | lighting model \ shading | flat | Gouraud | Phong |
@@ -63,6 +64,7 @@
 //!   facets. A highlight needs the normal at every pixel. Note also that
 //!   Gouraud's RMSE is not much better than flat's here (0.056 against
 //!   0.072): its image is smooth, but not right.
+// ANSWER_END: ex05
 //!
 //! See also: [`shading::shade`] (the three methods, one `Scene`),
 //! [`lighting::local`] (the three models), exercise 2 ([`crate::ex02`]) for
@@ -79,13 +81,19 @@ pub const MODELS: [LightingModel; 3] = table5_1::MODELS;
 
 /// The exact image of the analytic unit sphere with lighting model `model`, through the table's camera.
 ///
-/// For each pixel, the ray from the eye `o` through the pixel's centre
-/// (direction `d`, unit) meets the unit sphere where `|o + t·d|² = 1`, at
-/// the nearer root `t = −o·d − √((o·d)² − o·o + 1)`; the point there is
-/// `p`, its normal is `p` itself, and the pixel gets the lighting model at
-/// `p` seen from the eye. Pixels whose ray misses get `None`. Row by row
-/// from the top, as [`FrameBuffer::pixels`].
+/// Each pixel gets the lighting model, seen from the eye, at the point where
+/// the ray through the pixel's centre first meets the sphere, with the
+/// sphere's exact normal there; pixels whose ray misses get `None`. Row by
+/// row from the top, as [`FrameBuffer::pixels`].
+// ANSWER: ex05
+///
+/// The ray from the eye `o` (direction `d`, unit) meets the unit sphere
+/// where `|o + t·d|² = 1`, at the nearer root
+/// `t = −o·d − √((o·d)² − o·o + 1)`; the point there is `p`, and its normal
+/// is `p` itself.
+// ANSWER_END: ex05
 pub fn exact(model: LightingModel) -> Vec<Option<Color>> {
+    // ANSWER: ex05
     let table = table5_1::Table51::default();
     let scene = table.scene(model);
     let camera = table.camera;
@@ -104,6 +112,7 @@ pub fn exact(model: LightingModel) -> Vec<Option<Color>> {
         }
     }
     image
+    // ANSWER_END: ex05
 }
 
 /// One cell of the table, measured against the exact sphere.
@@ -154,6 +163,7 @@ fn covered<'a>(
 /// assert_eq!(cells.len(), 9);
 /// ```
 pub fn measure() -> Vec<Cell> {
+    // ANSWER: ex05
     let table = table5_1::Table51::default();
     let mut cells = Vec::new();
     for model in MODELS {
@@ -178,6 +188,7 @@ pub fn measure() -> Vec<Cell> {
         }
     }
     cells
+    // ANSWER_END: ex05
 }
 
 /// The highlight's height with each method: the largest brightness of (Phong's model − Lambert's model).
@@ -196,6 +207,7 @@ pub struct HighlightPeaks {
 
 /// Measures [`HighlightPeaks`] on the table's sphere.
 pub fn highlight_peaks() -> HighlightPeaks {
+    // ANSWER: ex05
     let table = table5_1::Table51::default();
     let specular_peak = |phong: &[Color], lambert: &[Color], covered: &[bool]| {
         phong
@@ -225,6 +237,7 @@ pub fn highlight_peaks() -> HighlightPeaks {
         exact: specular_peak(&exact_phong, &exact_lambert, &all),
         methods,
     }
+    // ANSWER_END: ex05
 }
 
 #[cfg(test)]

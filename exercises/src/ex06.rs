@@ -1,11 +1,13 @@
 //! # Exercise 6: the principle of ray tracing
 //!
-//! **The problem.** The chapter asks for the principle of ray tracing: for
-//! every pixel a ray leaves the eye through the pixel, the nearest surface it
-//! meets is found and shaded, and from there further rays go towards the
-//! lights (shadows) and in the mirror and refraction directions.
+//! **The question** (习题 6). Explain in a few sentences how ray tracing
+//! works, and show it with the smallest program that does: a ray caster
+//! ([`ray_cast`], with [`nearest_hit`]) that draws the same image as the
+//! section's tracer when the tracer's further rays are switched off.
 //!
-//! **The answer.** Ray tracing turns the projection of rasterisation around:
+//! **The answer.**
+// ANSWER: ex06
+//! Ray tracing turns the projection of rasterisation around:
 //! instead of sending each object to the pixels it covers, it sends each
 //! pixel into the scene and asks which object it sees. Its first step, *ray
 //! casting*, is the whole idea in three lines per pixel, and
@@ -31,6 +33,7 @@
 //! objects, `W·H·m` intersection tests (here 160·120·3 = 57,600); a tracer
 //! adds one shadow ray per light and hit and a binary tree of secondary rays
 //! per pixel, which is why section 5.3.5 speeds up the nearest-hit search.
+// ANSWER_END: ex06
 //!
 //! ## Activity
 //!
@@ -67,6 +70,7 @@ pub const RAY_EPSILON: f32 = 1e-4;
 
 /// The nearest hit of `ray` with `t > RAY_EPSILON` among `balls`, and the index of the ball hit.
 pub fn nearest_hit(ray: &Ray, balls: &[Ball]) -> Option<(Hit, usize)> {
+    // ANSWER: ex06
     balls
         .iter()
         .enumerate()
@@ -76,6 +80,7 @@ pub fn nearest_hit(ray: &Ray, balls: &[Ball]) -> Option<(Hit, usize)> {
                 .map(|h| (h, k))
         })
         .min_by(|a, b| a.0.t.total_cmp(&b.0.t))
+    // ANSWER_END: ex06
 }
 
 /// Ray casting: one ray through each pixel centre, the nearest hit shaded by the local model (5.13), no shadows.
@@ -90,6 +95,7 @@ pub fn ray_cast(
     ambient_light: Color,
     background: Color,
 ) -> LinearImage {
+    // ANSWER: ex06
     LinearImage::from_fn(view.width, view.height, |i, j| {
         // 1. A ray from the eye through the pixel.
         let ray = view.pixel_centre_ray(i, j);
@@ -119,6 +125,7 @@ pub fn ray_cast(
         );
         image::Rgb(i.to_array())
     })
+    // ANSWER_END: ex06
 }
 // ANCHOR_END: ray_cast
 

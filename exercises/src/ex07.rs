@@ -1,10 +1,14 @@
 //! # Exercise 7: the reflection direction
 //!
-//! **The problem.** A ray travelling in the unit direction `d` meets a mirror
-//! whose unit normal at the hit point is `n`. In which direction `r` does it
-//! leave? The chapter asks for the formula and for why it holds.
+//! **The question** (习题 7, Fig. 5.52). A ray travelling in the unit
+//! direction `d` hits a mirror at a point where the unit surface normal is
+//! `n`. The law of reflection says that the angle between the outgoing ray
+//! and the normal equals the angle between the incoming ray and the normal.
+//! Find the unit direction `r` in which the ray leaves, as a formula in `d`
+//! and `n`, and show why it holds; then write [`reflect`].
 //!
 //! **The answer, step by step.**
+// ANSWER: ex07
 //!
 //! 1. *Split the incident direction* into a part along the normal and a part
 //!    in the plane of the surface (the tangential part):
@@ -73,15 +77,15 @@
 //! is replaced by `−n` (the two sign changes in `(d·n) n` cancel), so for
 //! reflection it does not matter which side of the surface the normal
 //! points to. For refraction (Exercise 8) it does.
+// ANSWER_END: ex07
 //!
 //! ## Activity
 //!
 //! - Work out `reflect` by hand for `d = (1, −1, 0)/√2` and `n = (0, 1, 0)`,
 //!   then run the doc test of [`reflect`].
-//! - Write the body of [`reflect`] as step 3's `d − 2 (d·n) n` and run the
-//!   tests; then break it on purpose (write `d + 2 (d·n) n`, or drop the
-//!   factor 2) and see which of the tests below fail, and why each one
-//!   catches it.
+//! - Write the body of [`reflect`] and run the tests; then break it on
+//!   purpose (flip a sign, or drop a factor) and see which of the tests
+//!   below fail, and why each one catches it.
 //! - Pass a normal that is not unit length (say `2n`) in a debug build: the
 //!   `debug_assert!` stops you. What would `r` have been without it?
 //! - Reflecting twice: which normal must the second call get, and why does
@@ -98,18 +102,24 @@
 
 use glam::Vec3;
 
-/// The direction of a ray after mirror reflection: `r = d − 2 (d·n) n`.
+/// The direction in which a ray leaves a mirror.
+// ANSWER: ex07
+///
+/// `r = d − 2 (d·n) n`
+// ANSWER_END: ex07
 ///
 /// Legend: `d` = `incident`, the unit direction in which the ray travels
 /// (towards the surface); `n` = `normal`, the unit surface normal on the side
 /// the ray comes from, so `d·n ≤ 0`; `r`, the returned unit direction in
 /// which the ray leaves (away from the surface, `r·n ≥ 0`).
 ///
-/// The function takes the ray's travel direction (as glam's
-/// [`Vec3::reflect`] does), and computes the workspace's one mirror
-/// direction, the Phong form `R = 2 (N·L) N − L` of Eq. (5.10)
-/// ([`lighting::reflect`]) with `L = −d`, which step 6 of the module doc
-/// shows to be `d − 2 (d·n) n`.
+/// The function takes the ray's travel direction, as glam's
+/// [`Vec3::reflect`] does.
+// ANSWER: ex07
+/// It computes the workspace's one mirror direction, the Phong form
+/// `R = 2 (N·L) N − L` of Eq. (5.10) ([`lighting::reflect`]) with `L = −d`,
+/// which step 6 of the module doc shows to be `d − 2 (d·n) n`.
+// ANSWER_END: ex07
 ///
 /// # Preconditions
 ///
@@ -133,6 +143,7 @@ use glam::Vec3;
 #[doc(alias = "reflection vector")]
 #[must_use]
 pub fn reflect(incident: Vec3, normal: Vec3) -> Vec3 {
+    // ANSWER: ex07
     debug_assert!(
         incident.is_normalized(),
         "incident must be unit length: {incident}"
@@ -144,6 +155,7 @@ pub fn reflect(incident: Vec3, normal: Vec3) -> Vec3 {
     // L = −d points back along the incoming ray, away from the surface:
     // R = 2 (N·L) N − L = d − 2 (d·n) n, the normal part flipped, the tangential part kept.
     lighting::reflect(-incident, normal)
+    // ANSWER_END: ex07
 }
 
 #[cfg(test)]

@@ -1,13 +1,15 @@
 //! # Exercise 8: Snell's law and the refraction direction
 //!
-//! **The problem.** A ray travelling in the unit direction `d` through a
-//! medium of refractive index η1 meets the surface of a medium of index η2;
-//! the unit normal at the hit point is `n`, on the side the ray comes from.
-//! In which direction `t` does the transmitted (refracted) ray continue, and
-//! when is there no transmitted ray at all? The chapter asks for the
-//! direction from Snell's law.
+//! **The question** (习题 8, Fig. 5.53). A ray travels in the unit direction
+//! `d` through a medium of refractive index η1 and reaches the surface of a
+//! medium of index η2; the unit normal there is `n`, on the side the ray comes
+//! from. Snell's law relates the angles the two rays make with the normal.
+//! Given `d`, `n`, η1 and η2, find the direction `t` of the refracted ray
+//! from it, and say when there is no refracted ray at all; then write
+//! [`refract`] and [`critical_angle`].
 //!
 //! **The answer, step by step.**
+// ANSWER: ex08
 //!
 //! 1. *Snell's law.* The angle of incidence θ1 (between `−d` and `n`) and the
 //!    angle of refraction θ2 (between `t` and `−n`) satisfy
@@ -88,6 +90,7 @@
 //! glam's [`Vec3::refract`] computes the same formula with `eta = η1/η2`, but
 //! returns the zero vector on total internal reflection; this exercise, like
 //! [`lighting::refract`], returns an `Option` instead (STYLE.md P5).
+// ANSWER_END: ex08
 //!
 //! ## Activity
 //!
@@ -123,11 +126,13 @@ pub const GRAZING_TOLERANCE: f32 = 1e-4;
 
 /// The direction of a refracted ray, from Snell's law
 /// `η1 sin θ1 = η2 sin θ2`, or `None` on total internal reflection.
+// ANSWER: ex08
 ///
 /// ```text
 /// t = r d + (r cos θ1 − cos θ2) n,   r = η1/η2,
 /// cos θ1 = −d·n,   cos θ2 = sqrt(1 − r² (1 − cos² θ1))
 /// ```
+// ANSWER_END: ex08
 ///
 /// Legend: `d` = `incident`, the unit direction in which the ray travels
 /// (towards the surface); `n` = `normal`, the unit surface normal on the side
@@ -137,8 +142,8 @@ pub const GRAZING_TOLERANCE: f32 = 1e-4;
 /// refraction (between `t` and `−n`); `t`, the returned unit direction, on
 /// the far side of the surface (`t·n ≤ 0`).
 ///
-/// Returns `None` exactly when `1 − r² (1 − cos² θ1) < 0`, that is when
-/// η1 > η2 and θ1 is beyond the [`critical_angle`].
+/// Returns `None` exactly on total internal reflection: when η1 > η2 and θ1
+/// is beyond the [`critical_angle`].
 ///
 /// # Preconditions
 ///
@@ -166,6 +171,7 @@ pub const GRAZING_TOLERANCE: f32 = 1e-4;
 #[doc(alias = "transmission direction")]
 #[must_use]
 pub fn refract(incident: Vec3, normal: Vec3, eta1: f32, eta2: f32) -> Option<Vec3> {
+    // ANSWER: ex08
     debug_assert!(
         incident.is_normalized(),
         "incident must be unit length: {incident}"
@@ -197,9 +203,10 @@ pub fn refract(incident: Vec3, normal: Vec3, eta1: f32, eta2: f32) -> Option<Vec
     }
     let cos_theta2 = cos2_theta2.sqrt();
     Some(r * d + (r * cos_theta1 - cos_theta2) * n)
+    // ANSWER_END: ex08
 }
 
-/// The critical angle θc = asin(η2/η1) in radians, beyond which a ray going
+/// The critical angle θc in radians, beyond which a ray going
 /// from index η1 into index η2 is totally internally reflected; `None` when
 /// there is none (η1 ≤ η2: a ray entering an equal or denser medium is
 /// always refracted).
@@ -218,11 +225,13 @@ pub fn refract(incident: Vec3, normal: Vec3, eta1: f32, eta2: f32) -> Option<Vec
 /// ```
 #[must_use]
 pub fn critical_angle(eta1: f32, eta2: f32) -> Option<f32> {
+    // ANSWER: ex08
     debug_assert!(
         eta1 > 0.0 && eta2 > 0.0,
         "refractive indices must be positive: η1 = {eta1}, η2 = {eta2}"
     );
     (eta1 > eta2).then(|| (eta2 / eta1).asin())
+    // ANSWER_END: ex08
 }
 
 #[cfg(test)]

@@ -1,12 +1,14 @@
 //! # Exercise 9: intersecting a ray with a triangle
 //!
-//! **The problem.** The chapter asks how a ray `P(t) = O + t·D` is
-//! intersected with a triangle `V1 V2 V3` in two steps: first with the plane
-//! of the triangle (which gives the ray parameter `t` and the hit point),
-//! then a test of whether that point lies inside the triangle. Edges and
-//! vertices count as inside.
+//! **The question** (习题 9). A ray is written as a line with a parameter,
+//! `P(t) = O + t·D`. Give an algorithm that intersects it with the triangle
+//! `V1 V2 V3`, in the two steps the chapter suggests: first find where the
+//! ray meets the triangle's plane (the parameter `t` and the point), then
+//! decide whether that point lies inside the triangle or on its boundary
+//! (edges and vertices count as inside). Write it as [`ray_triangle`].
 //!
 //! **The answer, step by step.**
+// ANSWER: ex09
 //!
 //! 1. *The triangle's plane.* Its normal is the cross product of two edges,
 //!
@@ -60,6 +62,7 @@
 //! counts the leaks (292 of 2562 rays aimed from the centre of an icosphere
 //! at its edges and vertices), and the crate's default, the watertight test
 //! [`Triangle::intersect_watertight`], lets none through.
+// ANSWER_END: ex09
 //!
 //! See also: [`raytrace::triangle`], [`Triangle::intersect_two_step`] (the
 //! same two steps with a `Ray`).
@@ -71,10 +74,13 @@ use glam::Vec3;
 
 /// The nearest `t > 0` at which the ray `origin + t·dir` hits the triangle `v1 v2 v3`, by the chapter's two steps.
 ///
+// ANSWER: ex09
 /// `N = (v2 − v1) × (v3 − v1)`, `t = (v1 − O)·N / (D·N)`, `Q = O + t·D`,
 /// inside if `((v2 − v1) × (Q − v1))·N`, `((v3 − v2) × (Q − v2))·N` and
-/// `((v1 − v3) × (Q − v3))·N` are all ≥ 0. `None` for a ray parallel to the
-/// plane, a plane behind the ray, a point outside, or a degenerate triangle.
+/// `((v1 − v3) × (Q − v3))·N` are all ≥ 0.
+// ANSWER_END: ex09
+/// `None` for a ray parallel to the plane, a plane behind the ray, a point
+/// outside, or a degenerate triangle.
 ///
 /// - `origin` (O), `dir` (D): the ray; `dir` need not be unit length (`t`
 ///   is then measured in lengths of `dir`), but must not be zero;
@@ -94,6 +100,7 @@ use glam::Vec3;
 #[doc(alias = "point in triangle")]
 // ANCHOR: ray_triangle
 pub fn ray_triangle(origin: Vec3, dir: Vec3, v1: Vec3, v2: Vec3, v3: Vec3) -> Option<f32> {
+    // ANSWER: ex09
     // Step 1: the plane (X − v1)·N = 0.
     let n = (v2 - v1).cross(v3 - v1);
     let d_dot_n = dir.dot(n);
@@ -110,6 +117,7 @@ pub fn ray_triangle(origin: Vec3, dir: Vec3, v1: Vec3, v2: Vec3, v3: Vec3) -> Op
         && (v3 - v2).cross(q - v2).dot(n) >= 0.0
         && (v1 - v3).cross(q - v3).dot(n) >= 0.0;
     inside.then_some(t)
+    // ANSWER_END: ex09
 }
 // ANCHOR_END: ray_triangle
 

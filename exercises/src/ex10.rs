@@ -1,15 +1,16 @@
 //! # Exercise 10: intersecting a ray with a sphere, the geometric method
 //!
-//! **The problem.** A ray starts at `P` and travels in the unit direction
-//! `D`; a sphere has centre `O` and radius `r`. The chapter asks for the
-//! geometric way of finding where the ray first meets the sphere: project
-//! the centre onto the ray, compare the distance from the centre to the ray
-//! with the radius (which decides hit or miss early), and find the hit
-//! point with Pythagoras, rather than solving the quadratic equation
-//! directly. Prove (1) that `d_sqr < 0` means there is no intersection, and
-//! (2) the formula for the intersection point `P_i`.
+//! **The question** (习题 10, Fig. 5.54). A ray leaves the point `P` in the
+//! unit direction `D`; a sphere has centre `O` and radius `r`. In the figure
+//! `E` is the foot of the perpendicular from `O` onto the ray, `a = |PE|`,
+//! and `P_i` is where the ray meets the sphere, if it does. With
+//! `d_sqr = r² − (|PO|² − a²)`, (1) prove that the ray misses the sphere when
+//! `d_sqr < 0`, and (2) find the intersection point `P_i` when `d_sqr ≥ 0`.
+//! This is the geometric way, without solving the quadratic directly; write
+//! it as [`ray_sphere`]. (Below, `Q` is the figure's `E`.)
 //!
 //! **The answer, step by step.**
+// ANSWER: ex10
 //!
 //! 1. *Project the centre onto the ray.* With `PO = O − P`, the distance
 //!    along the ray to the foot `Q` of the perpendicular from `O` is
@@ -73,6 +74,7 @@
 //! `PO − a·D` instead and the nearer root by a formula without cancellation
 //! (`raytrace/tests/shapes.rs` measures both). This answer keeps the
 //! chapter's form, as [`Sphere::roots_geometric`] does.
+// ANSWER_END: ex10
 //!
 //! See also: [`raytrace::sphere`], [`Sphere::intersect_geometric`].
 //!
@@ -83,9 +85,12 @@ use glam::Vec3;
 
 /// The nearest point `P_i = P + t·D`, `t > 0`, where the ray meets the sphere, by the chapter's geometric method.
 ///
+// ANSWER: ex10
 /// `a = PO·D`, `d_sqr = r² − (|PO|² − a²)`; `None` if `d_sqr < 0`;
 /// `t = a − √d_sqr`, or `a + √d_sqr` from inside the sphere; `None` if
 /// neither is positive (the sphere is behind the ray).
+// ANSWER_END: ex10
+/// `None` when the ray misses; from inside the sphere, the far side.
 ///
 /// - `origin` (P): where the ray starts;
 /// - `dir` (D): its direction, unit length (checked with `debug_assert!`);
@@ -103,6 +108,7 @@ use glam::Vec3;
 #[doc(alias = "geometric method")]
 // ANCHOR: ray_sphere
 pub fn ray_sphere(origin: Vec3, dir: Vec3, center: Vec3, radius: f32) -> Option<Vec3> {
+    // ANSWER: ex10
     debug_assert!(dir.is_normalized(), "dir must be unit length");
     let po = center - origin;
     let a = po.dot(dir);
@@ -119,6 +125,7 @@ pub fn ray_sphere(origin: Vec3, dir: Vec3, center: Vec3, radius: f32) -> Option<
         return None; // behind the ray
     };
     Some(origin + t * dir)
+    // ANSWER_END: ex10
 }
 // ANCHOR_END: ray_sphere
 

@@ -1,12 +1,16 @@
 //! # Exercise 11: POV-Ray
 //!
-//! **The problem.** The chapter recommends POV-Ray, a free ray tracer with a
-//! scene description language, and asks to describe a scene in it and render
-//! it. Here the scene is one of our JSON scene files, and the point is to
-//! make POV-Ray compute *our* model: export the file to POV-Ray's language,
-//! render it with both programs, and compare the two images.
+//! **The question** (习题 11). Get POV-Ray, the free ray tracer with a
+//! scene description language, install it and learn to use it. Here that
+//! means: describe one of our JSON scenes (`spheres.json`) in POV-Ray's
+//! language so that POV-Ray computes *our* lighting model
+//! ([`export_spheres`]), render it with both programs and compare the two
+//! images ([`compare`], [`render_both`], [`spheres_against_povray`]).
+//! Which parts of the model carry over as they are, and which need care?
 //!
-//! **The answer.** [`raytrace::povray::to_pov`] writes the export; its module
+//! **The answer.**
+// ANSWER: ex11
+//! [`raytrace::povray::to_pov`] writes the export; its module
 //! doc has the whole table of what becomes what. Most of the chapter's model
 //! maps one to one onto POV-Ray's keywords:
 //!
@@ -65,16 +69,21 @@
 //! other cell (see `raytrace/tests/povray_reference.rs`). With
 //! [`CameraForm::ExactFrame`] both programs shoot the very same primary rays
 //! and the horizon pixels agree too.
+// ANSWER_END: ex11
 //!
 //! ## Activity
 //!
 //! - Run `cargo test -p exercises ex11 -- --nocapture` and open
 //!   `out/exercises/ex11/` : `spheres.pov` is the export, `spheres.png`
 //!   POV-Ray's image, `spheres_ours.png` ours.
+// ANSWER: ex11
 //! - Delete the `/ (1 − kt)` in the export (edit the `.pov`: `diffuse 0.05`
 //!   on the glass) and render it with `povray`: where does the glass change?
 //! - Replace `right -x*4/3` by `right x*4/3`: what happens to the image, and
 //!   why does POV-Ray's default camera not need the minus sign?
+// ANSWER_END: ex11
+//! - Render the scene of your own choosing with `povray` and with our
+//!   tracer (`cargo run -p raytrace --bin render`): where do the two differ?
 //! - Add `fresnel on` to the glass's `reflection { }` and `conserve_energy`:
 //!   POV-Ray's more physical glass. How far from the chapter's model is it?
 //!
@@ -138,6 +147,7 @@ impl ImageComparison {
 /// assert!((c.psnr_db - 27.78).abs() < 0.01); // MSE = 0.01 / 6
 /// ```
 pub fn compare(a: &LinearImage, b: &LinearImage) -> ImageComparison {
+    // ANSWER: ex11
     assert_eq!(a.dimensions(), b.dimensions(), "the images differ in size");
     let (mut squared, mut far_apart) = (0.0f64, 0);
     for (p, q) in a.pixels().zip(b.pixels()) {
@@ -157,6 +167,7 @@ pub fn compare(a: &LinearImage, b: &LinearImage) -> ImageComparison {
         far_apart,
         pixels,
     }
+    // ANSWER_END: ex11
 }
 
 /// Reads the scene file at `path` and sets its image size to `width × height`.
@@ -201,6 +212,7 @@ pub fn render_both(
     dir: &Path,
     stem: &str,
 ) -> Result<TwoRenders, PovrayError> {
+    // ANSWER: ex11
     let povray = render_with_povray(pov, scene.image.width, scene.image.height, dir, stem)?;
     let built = scene
         .build(stem, base, &SceneConfig::default())
@@ -214,6 +226,20 @@ pub fn render_both(
         povray,
         comparison,
     })
+    // ANSWER_END: ex11
+}
+
+/// The exercise's scene, `spheres.json` at `width × height`, in POV-Ray's language, with the camera written in `form`.
+///
+/// # Panics
+/// If the bundled scene does not load or export.
+pub fn export_spheres(width: u32, height: u32, form: CameraForm) -> String {
+    // ANSWER: ex11
+    let path = &scene_path();
+    let scene = scene_at_size(path, width, height).expect("spheres.json parses");
+    let base = path.parent().expect("the scene is in a folder");
+    to_pov_with(&scene, base, form).expect("spheres.json exports")
+    // ANSWER_END: ex11
 }
 
 /// The exercise: `spheres.json` at `width × height`, exported with `form`, rendered by both programs into `out/exercises/ex11`.
@@ -222,25 +248,25 @@ pub fn spheres_against_povray(
     height: u32,
     form: CameraForm,
 ) -> Result<TwoRenders, PovrayError> {
+    // ANSWER: ex11
     let path = &scene_path();
     let scene = scene_at_size(path, width, height).expect("spheres.json parses");
     let base = path.parent().expect("the scene is in a folder");
-    let pov = to_pov_with(&scene, base, form).expect("spheres.json exports");
+    let pov = export_spheres(width, height, form);
     let dir = lighting::output::out_dir("exercises")
         .expect("out/ of the workspace")
         .join("ex11");
     render_both(&scene, base, &pov, &dir, "spheres")
+    // ANSWER_END: ex11
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use raytrace::povray::{povray_installed, to_pov};
+    use raytrace::povray::povray_installed;
 
     fn spheres_pov() -> String {
-        let path = &scene_path();
-        let scene = scene_at_size(path, 160, 120).unwrap();
-        to_pov(&scene, path.parent().unwrap()).unwrap()
+        export_spheres(160, 120, CameraForm::LookAtAngle)
     }
 
     #[test]

@@ -1,12 +1,16 @@
 //! # Exercise 12: mirrors and transparency in the framework scene
 //!
-//! **The problem.** The chapter asks to add mirror reflection and
-//! transparency to the scene of the chapter's ray-tracing framework (spheres
-//! on a floor, with shadows): the secondary rays in the reflection direction
-//! (Exercise 7) and the refraction direction (Exercise 8), weighted by the
-//! material's coefficients ks and kt.
+//! **The question** (习题 12). Starting from a ray-tracing program and the
+//! pseudocode of section 5.3.2, add mirrors and transparency: the secondary
+//! rays in the reflection direction (Exercise 7) and in the refraction
+//! direction (Exercise 8), weighted by the material's ks and kt. Here the
+//! program is the section's tracer and the scene is `spheres.json` (spheres
+//! on a floor, with shadows); [`scene`] builds it in three stages, and the
+//! tests compare the stages pixel by pixel and ray tree by ray tree.
 //!
-//! **The answer.** The framework scene is `spheres.json` with `ks = kt = 0`
+//! **The answer.**
+// ANSWER: ex12
+//! The framework scene is `spheres.json` with `ks = kt = 0`
 //! everywhere ([`Variant::Framework`]); the scene file itself is the answer,
 //! with a mirror (`ks = 0.8`) and a glass sphere (`ks = 0.1, kt = 0.9, η =
 //! 1.5`). [`raytrace::tracer::Tracer`] adds, at each hit,
@@ -66,6 +70,7 @@
 //! adds `Ks·I_i` on top of what the glass lets through. At 80×60 the
 //! brightest channel is 1.11 (a highlight on the glass), the bound 13.2:
 //! true, and loose, because `s = 1` makes it grow with the depth.
+// ANSWER_END: ex12
 //!
 //! ## Activity
 //!
@@ -103,6 +108,7 @@ pub enum Variant {
 /// # Panics
 /// If the bundled scene does not load.
 pub fn scene(variant: Variant, width: u32, height: u32) -> Scene {
+    // ANSWER: ex12
     let path = &crate::ex11::scene_path();
     let mut file: SceneFile =
         crate::ex11::scene_at_size(path, width, height).expect("spheres.json parses");
@@ -123,6 +129,7 @@ pub fn scene(variant: Variant, width: u32, height: u32) -> Scene {
         &SceneConfig::default(),
     )
     .expect("spheres.json builds")
+    // ANSWER_END: ex12
 }
 
 /// The ray tree of pixel `(i, j)` with MAXDEPTH set to `max_depth`.

@@ -1,11 +1,19 @@
 //! # Exercise 13: colour textures versus geometric textures
 //!
-//! **The problem.** The chapter asks what separates a texture that changes a
-//! surface's *colour* (a colour or image texture) from one that changes its
-//! *geometry*, or the appearance of it (bump mapping, which perturbs the
-//! normal, and displacement mapping, which moves the surface).
+//! **The question** (习题 13). What is texture mapping, and how does a
+//! texture that changes a surface's *colour* (a colour or image texture)
+//! differ from one that changes its *geometry*, or how the geometry looks
+//! (bump mapping, which perturbs the normal; displacement mapping, which
+//! moves the surface)? Show the difference on a sphere: [`hook`] gives it
+//! each texture, [`colour_versus_bump`] renders and measures the three.
 //!
-//! **The answer.** They enter the lighting model at different places.
+//! **The answer.**
+// ANSWER: ex13
+//! Texture mapping gives each point of a surface a value looked up in a
+//! texture through the point's surface coordinates, `(u, v) → (s, t)`
+//! ([`texture::mapping::Mapping`]), at the moment the point is shaded. The
+//! two kinds differ in what that value replaces: they enter the lighting
+//! model at different places.
 //!
 //! ```text
 //! I = Ka·Ia·C + Σ_i I_i·(Kd·C·(N·L_i) + Ks·(N·H_i)^n)
@@ -43,6 +51,7 @@
 //!
 //! Written to `out/exercises/ex13_colour_vs_bump.png`: top row the full
 //! model, bottom row the highlight alone; left to right plain, colour, bump.
+// ANSWER_END: ex13
 //!
 //! See also: [`texture::mapping::TextureHook`], [`texture::bump::BumpHook`],
 //! and the figures `fig5_27_bump_spheres` and `fig5_28_granite`.
@@ -102,8 +111,9 @@ pub struct Comparison {
     pub file: PathBuf,
 }
 
-/// The sphere's hook for a variant.
-fn hook(variant: Variant) -> Option<Box<dyn HitHook>> {
+/// The sphere's hook for a variant: what the tracer calls at each hit to texture it.
+pub fn hook(variant: Variant) -> Option<Box<dyn HitHook>> {
+    // ANSWER: ex13
     match variant {
         Variant::Plain => None,
         Variant::Colour => Some(Box::new(TextureHook {
@@ -119,6 +129,7 @@ fn hook(variant: Variant) -> Option<Box<dyn HitHook>> {
             frame: TangentFrame::Sphere { radius: 1.0 },
         })),
     }
+    // ANSWER_END: ex13
 }
 
 /// The unit sphere ray traced in [`STUDIO`], one ray per pixel; `highlight_only` sets Ka = Kd = 0.
@@ -161,6 +172,7 @@ fn changed_fraction(a: &LinearImage, b: &LinearImage, mask: &[bool]) -> f64 {
 
 /// Renders the six images, writes them as one grid to `out_dir/ex13_colour_vs_bump.png`, and measures them.
 pub fn colour_versus_bump(out_dir: &Path) -> Result<Comparison, Box<dyn Error>> {
+    // ANSWER: ex13
     let variants = [Variant::Plain, Variant::Colour, Variant::Bump];
     let full: Vec<LinearImage> = variants.iter().map(|&v| render_sphere(v, false)).collect();
     let highlight: Vec<LinearImage> = variants.iter().map(|&v| render_sphere(v, true)).collect();
@@ -179,6 +191,7 @@ pub fn colour_versus_bump(out_dir: &Path) -> Result<Comparison, Box<dyn Error>> 
     let panels: Vec<LinearImage> = full.into_iter().chain(highlight).collect();
     write_png(&grid(&panels, 3, 2, [1.0; 3]), &comparison.file)?;
     Ok(comparison)
+    // ANSWER_END: ex13
 }
 
 #[cfg(test)]

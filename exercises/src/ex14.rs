@@ -1,11 +1,14 @@
 //! # Exercise 14: the principle of mipmapping
 //!
-//! **The problem.** The chapter asks for the principle of a mipmap: a
-//! pyramid of ever smaller, prefiltered copies of a texture, each half the
-//! size of the one before, from which a level is chosen by the size of the
-//! pixel's footprint in the texture, so that distant texture does not alias.
+//! **The question** (习题 14). Explain in a few sentences how a mipmap keeps
+//! a texture from aliasing (Figs. 5.32-5.34): what is stored, how a level is
+//! chosen for a pixel, and what it costs in memory, in reads and in
+//! accuracy. Back the explanation with numbers: [`memory_ratio`] measures
+//! the pyramid's memory, [`error_table`] the error of a mipmapped
+//! checkerboard against no filtering.
 //!
 //! **The answer**, with the measured pyramid ([`texture::mipmap::MipMap`]) and errors.
+// ANSWER: ex14
 //!
 //! 1. **Prefilter once, not per pixel.** A pixel that covers `m × m` texels
 //!    should show their average; computing it per pixel costs `m²` reads.
@@ -49,6 +52,7 @@
 //!    horizon, anisotropy 8 to 512) the mipmap averages across the short
 //!    side too, and the far checks turn grey too early; anisotropic filters
 //!    (EWA, 0.041) and supersampling with a mipmap per sample (0.036) do better.
+// ANSWER_END: ex14
 //!
 //! ## Activity
 //!
@@ -73,8 +77,10 @@ use texture::sampler::FilteredTexture;
 /// assert!((ratio - 4.0 / 3.0).abs() < 1e-5);
 /// ```
 pub fn memory_ratio(size: u32) -> f64 {
+    // ANSWER: ex14
     let m = MipMap::new(&checker_texture(size));
     m.texel_count() as f64 / (size as f64 * size as f64)
+    // ANSWER_END: ex14
 }
 
 /// One row of the error table: a method's RMSE and its texel reads per pixel.
@@ -90,6 +96,7 @@ pub struct ErrorRow {
 
 /// The error table of the answer on the reduced benchmark (128 × 64): none, mip-nearest, trilinear.
 pub fn error_table() -> Vec<ErrorRow> {
+    // ANSWER: ex14
     let scene = Checkerboard {
         width: 128,
         height: 64,
@@ -116,6 +123,7 @@ pub fn error_table() -> Vec<ErrorRow> {
         }
     })
     .collect()
+    // ANSWER_END: ex14
 }
 
 #[cfg(test)]

@@ -1,11 +1,14 @@
 //! # Exercise 15: the steps of texturing in OpenGL
 //!
-//! **The problem.** The chapter asks for the steps by which OpenGL applies a
-//! texture: create and bind a texture object, load the image, set the wrap
-//! and filter modes, give texture coordinates with the vertices, and enable
-//! texturing when drawing.
+//! **The question** (习题 15). Work through a small program that maps a 2D
+//! texture with OpenGL and name the main steps it takes, from the texture
+//! object to the textured polygon on the screen (section 5.4.4, Fig. 5.35).
+//! Here the program is [`draw_chapter_quad`], written against
+//! [`texture::gl`], the workspace's small stand-in for OpenGL.
 //!
-//! **The answer**, as code: [`texture::gl`] mirrors the OpenGL calls on the
+//! **The answer**, as code:
+// ANSWER: ex15
+//! [`texture::gl`] mirrors the OpenGL calls on the
 //! software sampler and rasterizer, and [`draw_chapter_quad`] is the
 //! chapter's program, step by step (Fig. 5.35(b),
 //! `texture/examples/fig5_35_opengl_quad.rs`):
@@ -38,6 +41,7 @@
 //! not a silent untextured quad: drawing with texturing enabled and no
 //! texture bound returns [`GlError::NoTextureBound`], and a texture without
 //! an image [`GlError::NoImage`].
+// ANSWER_END: ex15
 //!
 //! ## Activity
 //!
@@ -68,6 +72,7 @@ pub fn draw_chapter_quad(
     env: TexEnv,
     color: Color,
 ) -> Result<Gl, GlError> {
+    // ANSWER: ex15
     // ANCHOR: steps
     let mut gl = Gl::new(size, size);
     // 1. A texture object, bound.
@@ -94,6 +99,7 @@ pub fn draw_chapter_quad(
     gl.end()?;
     // ANCHOR_END: steps
     Ok(gl)
+    // ANSWER_END: ex15
 }
 
 /// A `n × n` texture whose every texel holds its own centre's `(s, t)` in red and green.

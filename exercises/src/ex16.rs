@@ -1,10 +1,15 @@
 //! # Exercise 16: the principle of radiosity
 //!
-//! **The problem.** The chapter asks for the principle of the radiosity
-//! method (surfaces split into patches that exchange diffuse light, the
-//! exchange weighted by form factors) and for the derivation of its
-//! equations (5.19)-(5.23), from the energy balance of one patch to the
-//! linear system for all of them.
+//! **The question** (习题 16). Explain in a few sentences the idea of the
+//! radiosity method, and derive the system of equations it solves for a
+//! scene of ideal diffuse surfaces, Eqs. (5.19)-(5.23): from the balance of
+//! light of one patch to one linear system for all of them. Then solve it
+//! for a closed box with a coloured wall ([`closed_box`]) two ways
+//! ([`solve_rgb`]), and check the solution against the balance of every
+//! patch and against the closed scene's energy.
+//!
+//! **The answer.**
+// ANSWER: ex16
 //!
 //! **The principle.** Radiosity follows the light that *diffuse* surfaces
 //! pass to each other, the colour bleeding and soft indirect light that a
@@ -74,6 +79,7 @@
 //! **The answer**, as code: [`closed_box`] builds the empty unit cube of
 //! `shared/bench/radiosity.md` with a coloured wall, and [`solve_rgb`]
 //! solves its one RGB system by the matrix and by progressive refinement.
+// ANSWER_END: ex16
 //!
 //! ## Activity
 //!
@@ -126,6 +132,7 @@ pub struct RadiositySolutions {
 /// # Panics
 /// If a patch is not an axis-aligned rectangle.
 pub fn solve_rgb(patches: &[Patch], tolerance: f64) -> Result<RadiositySolutions, SolveError> {
+    // ANSWER: ex16
     let system =
         RadiositySystem::from_patches(patches, form_factor_matrix(patches, Method::Analytic));
     let options = SolveOptions {
@@ -139,6 +146,7 @@ pub fn solve_rgb(patches: &[Patch], tolerance: f64) -> Result<RadiositySolutions
         shots: progressive.shots.len(),
         progressive: progressive.radiosity,
     })
+    // ANSWER_END: ex16
 }
 
 #[cfg(test)]

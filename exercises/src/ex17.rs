@@ -1,9 +1,13 @@
 //! # Exercise 17: draw the structure of the graphics pipeline
 //!
-//! **The problem.** The chapter (习题 17) asks for a diagram of the
-//! structure of the graphics rendering pipeline of section 5.6.1.
+//! **The question** (习题 17). Draw, as a diagram, how the graphics rendering
+//! pipeline of section 5.6.1 is built: its stages, in order, and what each
+//! one does. [`answer`] returns the diagram with one frame's counts under
+//! the stages, [`one_frame`] renders that frame of [`scene`].
 //!
-//! **The answer.** The pipeline is five stages in a row, each feeding the
+//! **The answer.**
+// ANSWER: ex17
+//! The pipeline is five stages in a row, each feeding the
 //! next (Fig. 5.39 of this workspace, generated from the code):
 //!
 //! ```text
@@ -42,6 +46,7 @@
 //! frame of a small scene and returns the diagram with that frame's counts
 //! and times under the stages; [`one_frame`] is the frame alone. The tests
 //! check the counts (never the times, which depend on the machine).
+// ANSWER_END: ex17
 //!
 //! ## Activity
 //!
@@ -84,6 +89,7 @@ pub fn scene() -> (Scene, Camera) {
 /// One frame of [`scene`] at 160 × 120, with the default settings (LOD by a 1 px budget,
 /// back-face and frustum culling).
 pub fn one_frame() -> FrameReport {
+    // ANSWER: ex17
     let (scene, camera) = scene();
     render(
         &scene,
@@ -91,12 +97,15 @@ pub fn one_frame() -> FrameReport {
         &Settings::default(),
         &mut Frame::new(160, 120),
     )
+    // ANSWER_END: ex17
 }
 
 /// The answer: the diagram (SVG text) with one frame's counts and times, and that frame.
 pub fn answer() -> (String, FrameReport) {
+    // ANSWER: ex17
     let frame = one_frame();
     (realtime::diagram::pipeline_svg(Some(&frame)), frame)
+    // ANSWER_END: ex17
 }
 
 #[cfg(test)]

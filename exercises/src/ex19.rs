@@ -1,9 +1,13 @@
 //! # Exercise 19: the main traits of non-photorealistic graphics
 //!
-//! **Problem.** Summarise the main characteristics of non-photorealistic
-//! graphics (section 5.7).
+//! **The question** (习题 19). What are the main traits of
+//! non-photorealistic graphics (section 5.7)? Name them, and show each on a
+//! render of the `npr` crate with a number: [`distinct_colors`],
+//! [`shadow_side_spread`] and [`paint_twice`] are the measurements.
 //!
-//! **Answer.** The section names three, and each can be *seen* in one of the
+//! **The answer.**
+// ANSWER: ex19
+//! The section names three, and each can be *seen* in one of the
 //! renders of the `npr` crate; the tests below measure each on a small
 //! render.
 //!
@@ -31,6 +35,7 @@
 //!    nor limited to the few styles named today. That is exercise 20
 //!    ([`crate::ex20`]): the same G-buffers and the same tracer serve both,
 //!    and a new style can be composed from the parts.
+// ANSWER_END: ex19
 //!
 //! See also: [`npr::figures`] (every figure of the section).
 
@@ -43,16 +48,19 @@ use std::collections::HashSet;
 
 /// How many distinct colours (8-bit sRGB) an image holds.
 pub fn distinct_colors(image: &LinearImage) -> usize {
+    // ANSWER: ex19
     lighting::output::to_srgb8(image)
         .pixels()
         .map(|p| p.0)
         .collect::<HashSet<_>>()
         .len()
+    // ANSWER_END: ex19
 }
 
 /// Over the pixels of `scene` whose surface faces away from the light (`N·L < −0.2`): the spread
 /// (largest minus smallest) of the Phong render's luminance and of the Gooch tone's blue minus red.
 pub fn shadow_side_spread(scene: &Scene) -> (f32, f32) {
+    // ANSWER: ex19
     let gbuffer = GBuffer::render(scene);
     let phong = phong_shaded(scene);
     let gooch = Gooch::default().render(scene, &gbuffer);
@@ -74,11 +82,13 @@ pub fn shadow_side_spread(scene: &Scene) -> (f32, f32) {
         }
     }
     (phong_range.1 - phong_range.0, gooch_range.1 - gooch_range.0)
+    // ANSWER_END: ex19
 }
 
 /// Paints `source` twice in the Impressionist style with seeds 1 and 2: the fraction of pixels that
 /// differ, and the two paintings' RMSE ratios against the source.
 pub fn paint_twice(source: &Picture) -> (f64, f64, f64) {
+    // ANSWER: ex19
     let painter = Hertzmann {
         style: Style::impressionist(),
     };
@@ -94,6 +104,7 @@ pub fn paint_twice(source: &Picture) -> (f64, f64, f64) {
         .count() as f64
         / a.pixels().len() as f64;
     (differ, rmse_ratio(&a, source), rmse_ratio(&b, source))
+    // ANSWER_END: ex19
 }
 
 #[cfg(test)]

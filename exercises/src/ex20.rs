@@ -1,10 +1,14 @@
 //! # Exercise 20: non-photorealistic graphics is neither realism's opposite nor a fixed set of styles
 //!
-//! **Problem.** Discuss the claim that non-photorealistic graphics should
-//! not be understood as the opposite of photorealistic graphics, nor be
-//! limited to the few styles drawn today (section 5.7).
+//! **The question** (习题 20). Section 5.7 holds that non-photorealistic
+//! graphics is not the opposite of photorealistic graphics, and that it need
+//! not stay within the handful of styles drawn today. What do you make of
+//! that claim? Argue from this workspace's code, with the measurements
+//! [`same_pixels`], [`shadow_evidence`] and [`composed_from_parts`].
 //!
-//! **Answer.** Both halves of the claim can be checked in this workspace,
+//! **The answer.**
+// ANSWER: ex20
+//! Both halves of the claim can be checked in this workspace,
 //! because the section's styles are built from the same parts as the
 //! realistic renderers of sections 5.1-5.3, and those parts combine into
 //! styles nobody named.
@@ -38,6 +42,7 @@
 //! abstract, how to mark it), and the set of styles is open. The chapter's
 //! own figures show it: technical illustration (Fig. 5.47) exists *because*
 //! realism's shading hides shape on the dark side.
+// ANSWER_END: ex20
 
 use glam::Vec3;
 use lighting::Color;
@@ -51,6 +56,7 @@ use shading::raster::FrameBuffer;
 
 /// Pixels of `scene` that the G-buffer covers and that shading's Phong render does not colour, and the reverse.
 pub fn same_pixels(scene: &Scene) -> (usize, usize) {
+    // ANSWER: ex20
     let gbuffer = GBuffer::render(scene);
     // A background no shading can produce, to tell covered pixels apart.
     let sentinel = Color::splat(-1.0);
@@ -70,11 +76,13 @@ pub fn same_pixels(scene: &Scene) -> (usize, usize) {
         }
     }
     (only_g, only_phong)
+    // ANSWER_END: ex20
 }
 
 /// On the ground of `scene` (object 3 of the still life): the traced image's mean luminance in the
 /// cast shadows and out of them, and the own style's mean hatching ink in and out of them.
 pub fn shadow_evidence(scene: &Scene, tam: &TonalArtMap) -> [f32; 4] {
+    // ANSWER: ex20
     let gbuffer = GBuffer::render(scene);
     let shadows = cast_shadows(scene, &gbuffer);
     let traced = npr::photoreal::photoreal(scene, 1);
@@ -103,11 +111,13 @@ pub fn shadow_evidence(scene: &Scene, tam: &TonalArtMap) -> [f32; 4] {
         sums[2] / counts[0].max(1) as f32,
         sums[3] / counts[1].max(1) as f32,
     ]
+    // ANSWER_END: ex20
 }
 
 /// The own style against the technical illustration: pixels that differ outside the cast shadows, and
 /// the mean darkening (luminance lost) inside them.
 pub fn composed_from_parts(scene: &Scene, tam: &TonalArtMap) -> (usize, f32) {
+    // ANSWER: ex20
     let gbuffer = GBuffer::render(scene);
     let lines = ObjectSpaceLines::default();
     let own = shadow_hatched_illustration(scene, &gbuffer, tam, &lines);
@@ -124,6 +134,7 @@ pub fn composed_from_parts(scene: &Scene, tam: &TonalArtMap) -> (usize, f32) {
         }
     }
     (differ_outside, darkening / inside.max(1) as f32)
+    // ANSWER_END: ex20
 }
 
 /// The small tonal art map of the tests (levels 16 to 64).

@@ -12,8 +12,19 @@
 //! ```text
 //! cargo run --release -p exercises --bin gallery
 //! ```
+//!
+//! For instructors, the `starter` binary writes a copy of the workspace with
+//! the answers of chosen exercises taken out and every test kept, and the
+//! `check` binary prints, in that copy or here, which exercises pass
+//! ([`starter`] has the marker convention that says what is answer):
+//!
+//! ```text
+//! cargo run -p exercises --bin starter -- --output ../ex7-10 --exercises 7-10
+//! cargo run -p exercises --bin check
+//! ```
 
 pub mod gallery;
+pub mod starter;
 
 pub mod ex01;
 pub mod ex02;
