@@ -1,34 +1,34 @@
 //! # Exercise 4: scan-line interpolation depends on orientation
 //!
 //! **The question** (习题 4). Gouraud shading interpolates the intensities at
-//! the vertices of a polygon along the scan lines: first down the edges, then
-//! across each span (Fig. 5.13b). Derive the formula this gives for the
-//! intensity at a point inside the polygon, and show that it is bilinear.
-//! Then show what follows: for a polygon with more than three vertices the
-//! result depends on how the polygon is turned on the screen (the same
-//! polygon, turned, is shaded differently at the same point), and for a
-//! triangle it does not. [`square_at_centre`] and [`triangle_at_centroid`]
-//! are the two measurements, with [`shading::polygon`]'s interpolation.
-//!
-//! **The answer.**
-// ANSWER: ex04
-//! **The interpolation (Fig. 5.13b).** A scan line `y_s` crosses two edges of
-//! a convex polygon. On the edge from vertex 1 to vertex 2 the crossing is a
-//! fraction `t = (y_s − y_1)/(y_2 − y_1)` of the way down, and an intensity
-//! that changes linearly along the edge is there
+//! the vertices of a polygon along the scan lines (Fig. 5.13b): a scan line
+//! `y_s` crosses two edges, and the intensity is first interpolated down each
+//! edge to the crossings `x_a`, `x_b`, then along the span between them,
 //!
 //! ```text
 //! I_a = I_1 + (I_2 − I_1)·(y_s − y_1)/(y_2 − y_1),    x_a = x_1 + (x_2 − x_1)·(y_s − y_1)/(y_2 − y_1)
-//! ```
-//!
-//! and likewise `I_b`, `x_b` on the other edge (from vertex 1 to 3, or
-//! whichever edge the scan line crosses on that side). Along the span the
-//! intensity changes linearly again, a fraction `(x_p − x_a)/(x_b − x_a)`
-//! of the way from `x_a` to `x_b`:
-//!
-//! ```text
 //! I_p = I_a + (I_b − I_a)·(x_p − x_a)/(x_b − x_a)
 //! ```
+//!
+//! (`I_b`, `x_b` likewise on the other edge). Derive these steps, and the
+//! formula they give together for a point `(x_p, y_s)` inside the polygon,
+//! and show that it is bilinear. Then show what follows: for a polygon with
+//! more than three vertices the result depends on how the polygon is turned
+//! on the screen (the same polygon, turned, is shaded differently at the same
+//! point), and for a triangle it does not. [`square_at_centre`] and
+//! [`triangle_at_centroid`] are the two measurements, with
+//! [`shading::polygon`]'s interpolation.
+//!
+//! **The answer.**
+// ANSWER: ex04
+//! **The steps.** On the edge from vertex 1 to vertex 2 the scan line's
+//! crossing is a fraction `t = (y_s − y_1)/(y_2 − y_1)` of the way down, and
+//! an intensity that changes linearly along the edge is `I_1 + t·(I_2 − I_1)`
+//! there, which is `I_a`; `x_a` is the same fraction of the way from `x_1`
+//! to `x_2`. Likewise `I_b`, `x_b` on the other edge (from vertex 1 to 3, or
+//! whichever edge the scan line crosses on that side). Along the span the
+//! intensity changes linearly again, and `x_p` is a fraction
+//! `(x_p − x_a)/(x_b − x_a)` of the way from `x_a` to `x_b`: that is `I_p`.
 //!
 //! Substituting, `I_p` is linear in `x_p` on a scan line and, for a fixed
 //! pair of edges, a *bilinear* function of `(x_p, y_s)`: the product

@@ -156,32 +156,41 @@ fn marker(line: &str, syntax: Syntax) -> Result<Option<Marker>, String> {
     }))
 }
 
-/// The kind of a region of a Rust file, from its lines (`Err` if it mixes kinds).
-fn rust_kind(lines: &[&str]) -> Result<RegionKind, String> {
-    let kind_of = |line: &str| {
-        let t = line.trim_start();
-        if t.starts_with("//!") {
-            Some(RegionKind::ModuleDoc)
-        } else if t.starts_with("///") {
-            Some(RegionKind::ItemDoc)
-        } else if t.is_empty() {
-            None
-        } else {
-            Some(RegionKind::Code)
-        }
-    };
-    let kinds: BTreeSet<_> = lines
-        .iter()
-        .filter_map(|l| kind_of(l))
-        .map(|k| k as u8)
-        .collect();
-    match lines.iter().find_map(|l| kind_of(l)) {
-        None => Ok(RegionKind::Code),
-        Some(kind) if kinds.len() == 1 => Ok(kind),
-        Some(_) => {
-            Err("a region holds either code, or `//!` lines, or `///` lines, not a mix".into())
-        }
+/// The kind of a Rust line: `//!`, `///`, code, or none (blank).
+fn line_kind(line: &str) -> Option<RegionKind> {
+    let t = line.trim_start();
+    if t.starts_with("//!") {
+        Some(RegionKind::ModuleDoc)
+    } else if t.starts_with("///") {
+        Some(RegionKind::ItemDoc)
+    } else if t.is_empty() {
+        None
+    } else {
+        Some(RegionKind::Code)
     }
+}
+
+/// The kind of a region of a Rust file, from its lines and the line `before` its start marker.
+///
+/// A doc region must follow a line of the same doc (the question's), so that
+/// an emptied one, in a starter, is still known to be a doc region: an empty
+/// region takes the kind of the line before it.
+fn rust_kind(before: Option<&str>, lines: &[&str]) -> Result<RegionKind, String> {
+    let before = before.and_then(line_kind).unwrap_or(RegionKind::Code);
+    let mut kinds = lines.iter().filter_map(|l| line_kind(l));
+    let Some(kind) = kinds.next() else {
+        return Ok(before);
+    };
+    if kinds.any(|k| k != kind) {
+        return Err("a region holds either code, or `//!` lines, or `///` lines, not a mix".into());
+    }
+    if kind != RegionKind::Code && before != kind {
+        return Err(
+            "a doc region follows a line of the same doc (the question's), so that it is still one when emptied"
+                .into(),
+        );
+    }
+    Ok(kind)
 }
 
 /// The marked regions of `text`, in order; `file` names it in errors.
@@ -251,7 +260,10 @@ pub fn regions(text: &str, syntax: Syntax, file: &str) -> Result<Vec<Region>, Ma
             (Marker::End(n), Some((_, at))) => {
                 let kind = match syntax {
                     Syntax::Markdown => RegionKind::Markdown,
-                    Syntax::Rust => rust_kind(&lines[at + 1..index]).map_err(|p| error(at, p))?,
+                    Syntax::Rust => {
+                        let before = at.checked_sub(1).map(|b| lines[b]);
+                        rust_kind(before, &lines[at + 1..index]).map_err(|p| error(at, p))?
+                    }
                 };
                 found.push(Region {
                     exercise: n,
@@ -491,9 +503,14 @@ mod tests {
             ("// ANSWER: ex21\n", 1, "not an exercise"),
             ("// ANSWERS ex01\n", 1, "neither"),
             (
-                "// ANSWER: ex01\n//! doc\nlet x = 1;\n// ANSWER_END: ex01\n",
-                1,
+                "//! q\n// ANSWER: ex01\n//! doc\nlet x = 1;\n// ANSWER_END: ex01\n",
+                2,
                 "not a mix",
+            ),
+            (
+                "fn f() {}\n// ANSWER: ex01\n/// doc\n// ANSWER_END: ex01\n",
+                2,
+                "follows a line",
             ),
             (
                 "#[cfg(test)]\n// ANSWER: ex01\n// ANSWER_END: ex01\n",

@@ -122,24 +122,27 @@ fn every_exercise_has_an_answer_in_code_that_its_tests_call() {
 }
 
 #[test]
-fn the_markers_of_the_book_pair_up() {
+fn the_markers_of_the_book_pair_up_and_every_exercise_of_the_answer_index_is_marked() {
     let mut problems = Vec::new();
-    let mut per_exercise: BTreeMap<u8, usize> = BTreeMap::new();
+    let mut marked: BTreeMap<(String, u8), usize> = BTreeMap::new();
     for (name, text) in pages() {
         match starter::regions(&text, Syntax::Markdown, &name) {
             Ok(found) => found
                 .iter()
-                .for_each(|r| *per_exercise.entry(r.exercise).or_default() += 1),
+                .for_each(|r| *marked.entry((name.clone(), r.exercise)).or_default() += 1),
             Err(e) => problems.push(e.to_string()),
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
-    // The answer index has one region per exercise at least.
+    // Each exercise's section of the answer index holds its answer, marked.
+    let index = fs::read_to_string(workspace().join("docs/src/exercises.md")).unwrap();
     for n in starter::EXERCISES {
-        assert!(
-            per_exercise.contains_key(&n),
-            "the book marks no answer of exercise {n}"
-        );
+        if index.contains(&format!("\n## Exercise {n}:")) {
+            assert!(
+                marked.contains_key(&("docs/src/exercises.md".to_owned(), n)),
+                "docs/src/exercises.md: the section of exercise {n} marks no answer"
+            );
+        }
     }
 }
 
@@ -147,13 +150,15 @@ fn the_markers_of_the_book_pair_up() {
 fn no_line_of_an_answer_is_written_again_where_the_starter_keeps_it() {
     /// Shorter lines (`}`, `Ok(x)`, `| ambient | 0 | 0 | 0 |`) are common words, not an answer's.
     const LONG: usize = 30;
-    let mut answers: BTreeMap<String, String> = BTreeMap::new();
-    let mut kept: Vec<(String, String)> = Vec::new();
+    // An answer's line, where it is, and whether it is code (a function body).
+    let mut answers: BTreeMap<String, (String, bool)> = BTreeMap::new();
+    let mut kept: Vec<(String, String, bool)> = Vec::new();
     let mut rust: Vec<(String, String)> = (1..=20).map(exercise).collect();
     rust.extend(files("exercises/src/bin", ".rs"));
+    let gallery = "exercises/src/gallery.rs";
     rust.push((
-        "exercises/src/gallery.rs".into(),
-        fs::read_to_string(workspace().join("exercises/src/gallery.rs")).unwrap(),
+        gallery.into(),
+        fs::read_to_string(workspace().join(gallery)).unwrap(),
     ));
     for krate in [
         "lighting",
@@ -179,24 +184,28 @@ fn no_line_of_an_answer_is_written_again_where_the_starter_keeps_it() {
             for r in &found {
                 for line in &lines[r.start + 1..r.end] {
                     let l = starter::normalized(line);
-                    if l.chars().count() >= LONG {
+                    if l.chars().count() >= LONG && l.chars().any(char::is_alphabetic) {
+                        let at = format!("{name}:{}", r.start + 1);
                         answers
                             .entry(l.to_owned())
-                            .or_insert_with(|| format!("{name}:{}", r.start + 1));
+                            .or_insert((at, r.kind == RegionKind::Code));
                     }
                 }
             }
             for line in starter::scaffold_lines(&text, &found, syntax) {
-                kept.push((name.clone(), starter::normalized(line).to_owned()));
+                // A line of code kept in an exercise (`.expect("out/ of the workspace")`) may
+                // be the same as one of an answer's; prose and the book may not.
+                let is_code = syntax == Syntax::Rust && !line.trim_start().starts_with("//");
+                kept.push((name.clone(), starter::normalized(line).to_owned(), is_code));
             }
         }
     }
     let leaks: Vec<String> = kept
         .iter()
-        .filter_map(|(name, line)| {
-            answers
-                .get(line)
-                .map(|at| format!("{name}: `{line}` (the answer at {at})"))
+        .filter_map(|(name, line, is_code)| {
+            let (at, answer_is_code) = answers.get(line)?;
+            (!(*is_code && *answer_is_code))
+                .then(|| format!("{name}: `{line}` (the answer at {at})"))
         })
         .collect();
     assert!(

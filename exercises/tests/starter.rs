@@ -151,7 +151,7 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
     fs::write(full.join("notes.txt"), "mine").unwrap();
     let file = dir.join("a_file");
     fs::write(&file, "not a folder").unwrap();
-    let inside = workspace().join("out").join("starter_here");
+    let inside = workspace().join("docs").join("starter_here");
     let cases: [(Vec<String>, &str); 5] = [
         (
             vec![

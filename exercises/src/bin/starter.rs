@@ -351,8 +351,9 @@ fn own_locked_versions(lock: &str, members: &[String]) -> String {
         };
         let ours = value("name").is_some_and(|n| members.contains(&n))
             && !entry.iter().any(|l| l.starts_with("source = "));
+        let version = value("version");
         for line in entry.drain(..) {
-            match value("version") {
+            match &version {
                 Some(v)
                     if ours && line.starts_with("version = ") && !v.ends_with(VERSION_SUFFIX) =>
                 {
