@@ -25,6 +25,8 @@ pub mod chart_accel;
 pub mod fig5_24_teapot;
 pub mod fig5_25_framework;
 
+pub mod chart_scene_scale;
+
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_17_glass_and_mirror::FIGURE,
@@ -36,6 +38,7 @@ pub const ALL: &[Figure] = &[
     accel_cost_heatmap::FIGURE,
     fig5_24_teapot::FIGURE,
     fig5_25_framework::FIGURE,
+    chart_scene_scale::FIGURE,
 ];
 
 /// The crate's examples that are command-line tools rather than figures:
