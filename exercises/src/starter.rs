@@ -44,6 +44,16 @@ use std::fmt;
 /// The exercises, 1 to 20.
 pub const EXERCISES: std::ops::RangeInclusive<u8> = 1..=20;
 
+/// The exercises whose file is still a placeholder: no question, no answer, no tests.
+///
+/// They have nothing to blank and nothing to grade: the starter leaves their
+/// file as it is, and `check` reports them as *not written*, not as an
+/// answer still to write. `exercises/tests/markers.rs` checks that each one
+/// listed really is a placeholder (no markers, no tests), so an exercise
+/// that gets its answer must leave this list, and then has to meet every
+/// rule the others meet.
+pub const NOT_WRITTEN: &[u8] = &[18];
+
 /// Where an exercise's answer starts (after `// ` in Rust, inside `<!-- -->` in Markdown).
 pub const START: &str = "ANSWER:";
 

@@ -75,7 +75,7 @@ fn function_of(text: &str, region: &Region) -> Option<String> {
 #[test]
 fn every_exercise_has_an_answer_in_code_that_its_tests_call() {
     let mut problems = Vec::new();
-    for n in starter::EXERCISES {
+    for n in starter::EXERCISES.filter(|n| !starter::NOT_WRITTEN.contains(n)) {
         let (name, text) = exercise(n);
         let found = match starter::regions(&text, Syntax::Rust, &name) {
             Ok(found) => found,
@@ -119,6 +119,23 @@ fn every_exercise_has_an_answer_in_code_that_its_tests_call() {
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn an_exercise_listed_as_not_written_is_a_placeholder_with_no_answer_and_no_tests() {
+    // `starter::NOT_WRITTEN` spares an exercise the rules above; it must not spare a written one.
+    for &n in starter::NOT_WRITTEN {
+        let (name, text) = exercise(n);
+        let found = starter::regions(&text, Syntax::Rust, &name).unwrap();
+        assert!(
+            found.is_empty() && !text.contains("#[test]") && !text.contains("#[cfg(test)]"),
+            "{name} has answer markers or tests: take {n} out of `starter::NOT_WRITTEN`"
+        );
+        assert!(
+            text.contains("Not done yet"),
+            "{name}: a placeholder says that it is not done yet"
+        );
+    }
 }
 
 #[test]

@@ -152,7 +152,7 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
     let file = dir.join("a_file");
     fs::write(&file, "not a folder").unwrap();
     let inside = workspace().join("docs").join("starter_here");
-    let cases: [(Vec<String>, &str); 5] = [
+    let cases: [(Vec<String>, &str); 6] = [
         (
             vec![
                 "--output".into(),
@@ -170,6 +170,15 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
                 "seven".into(),
             ],
             "seven",
+        ),
+        (
+            vec![
+                "--output".into(),
+                fresh.display().to_string(),
+                "--exercises".into(),
+                starter::NOT_WRITTEN.first().map_or(18, |n| *n).to_string(),
+            ],
+            "nothing to blank",
         ),
         (
             vec!["--output".into(), full.display().to_string()],

@@ -18,11 +18,15 @@
 //!   exercises check the section crates they use, and pass already, and as
 //!   a student fills in one function of several its tests start to pass:
 //!   the counts say how far it is);
-//! - **failing** when a test fails for another reason: an answer is wrong.
+//! - **failing** when a test fails for another reason: an answer is wrong;
+//! - **not written** when the workspace has no such exercise yet, only a
+//!   placeholder file without question or tests ([`starter::NOT_WRITTEN`]):
+//!   there is nothing to answer and nothing to grade.
 //!
 //! The same table comes out in a starter copy and in the solutions. The exit
-//! code is 0 when every exercise shown passed, 1 when one did not (or the
-//! tests do not build: cargo's message is printed), 2 for a usage error.
+//! code is 0 when every exercise shown passed (the ones not written aside),
+//! 1 when one did not (or the tests do not build: cargo's message is
+//! printed), 2 for a usage error.
 
 use clap::Parser;
 use exercises::starter;
@@ -89,7 +93,10 @@ fn main() -> ExitCode {
             count(Outcome::Failed),
             count(Outcome::NotYetImplemented),
         );
-        let status = if tests.is_empty() {
+        let not_written = starter::NOT_WRITTEN.contains(n);
+        let status = if not_written && tests.is_empty() {
+            "not written"
+        } else if tests.is_empty() {
             "no tests"
         } else if passed == tests.len() {
             "passed"
@@ -98,10 +105,21 @@ fn main() -> ExitCode {
         } else {
             "failing"
         };
-        all_passed &= status == "passed";
+        all_passed &= status == "passed" || status == "not written";
         println!(
             "{n:<9} {status:<12} {:>6} {passed:>7} {failed:>7} {todo:>20}",
             tests.len()
+        );
+    }
+    let placeholders: Vec<String> = chosen
+        .iter()
+        .filter(|n| starter::NOT_WRITTEN.contains(n))
+        .map(u8::to_string)
+        .collect();
+    if !placeholders.is_empty() {
+        println!(
+            "not written: exercise {} has no question and no tests in this workspace yet",
+            placeholders.join(", ")
         );
     }
     if all_passed {

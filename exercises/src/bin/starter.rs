@@ -33,7 +33,10 @@
 //! are shared as before. (`.ci/run` builds the original, then the starter,
 //! then the original again into one target folder and checks each.)
 //!
-//! **Bad input writes nothing.** An unknown exercise, an output folder that
+//! An exercise that is still a placeholder ([`starter::NOT_WRITTEN`]) has
+//! no answer to blank: its file is copied as it is and the summary says so.
+//!
+//! **Bad input writes nothing.** An unknown exercise, a list of placeholders only, an output folder that
 //! is not empty, or one that cannot be written gives a message naming it and
 //! exit code 2. The copy is written into a temporary folder beside the
 //! output and renamed into place at the end, so it is there whole or not at
@@ -94,10 +97,25 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &Args) -> Result<String, Failure> {
-    let chosen: BTreeSet<u8> = args
+    let asked: BTreeSet<u8> = args
         .exercises
         .clone()
         .unwrap_or_else(|| starter::EXERCISES.collect());
+    // A placeholder exercise has no answer to blank: its file is copied as it is.
+    let (placeholders, chosen): (BTreeSet<u8>, BTreeSet<u8>) =
+        asked.iter().partition(|n| starter::NOT_WRITTEN.contains(n));
+    let not_written = if placeholders.is_empty() {
+        String::new()
+    } else {
+        let list: Vec<String> = placeholders.iter().map(u8::to_string).collect();
+        format!(
+            "; exercise {} is not written in this workspace yet, so it has nothing to blank",
+            list.join(", ")
+        )
+    };
+    if chosen.is_empty() {
+        return Err(usage(format!("--exercises: nothing to blank{not_written}")));
+    }
     let root = lighting::output::workspace_root().map_err(|e| usage(e.to_string()))?;
     let root = root
         .canonicalize()
@@ -135,7 +153,7 @@ fn run(args: &Args) -> Result<String, Failure> {
     let summary = written?;
     let list: Vec<String> = chosen.iter().map(u8::to_string).collect();
     Ok(format!(
-        "wrote {}: exercises {} blanked ({summary}); begin with\n  cd {} && cargo run -p exercises --bin check",
+        "wrote {}: exercises {} blanked ({summary}){not_written}; begin with\n  cd {} && cargo run -p exercises --bin check",
         output.display(),
         list.join(", "),
         output.display()
