@@ -67,6 +67,9 @@ fn a_starter_of_two_exercises_blanks_their_answers_and_copies_everything_else() 
         String::from_utf8_lossy(&run.stderr)
     );
     let root = workspace();
+    let root_is_a_starter = fs::read_to_string(root.join("README.md"))
+        .unwrap()
+        .starts_with("# Starter copy:");
     assert_eq!(tree(&output), tree(&root), "the same files");
     assert!(!output.join("target").exists() && !output.join(".git").exists());
     let chosen: BTreeSet<u8> = [7, 9].into();
@@ -107,14 +110,16 @@ fn a_starter_of_two_exercises_blanks_their_answers_and_copies_everything_else() 
     // Its own version, in the manifest and in the lock file, for every member and nothing else.
     let manifest = read(&output, "Cargo.toml");
     assert!(
-        manifest.contains("version = \"0.1.0-starter\""),
+        manifest.contains("version = \"0.1.0-starter\"") && !manifest.contains("-starter-"),
         "{manifest}"
     );
+    // (This test runs in a starter too, whose versions have the suffix already.)
+    let unsuffixed = |lock: String| lock.replace("-starter\"", "\"");
     let lock = read(&output, "Cargo.lock");
     assert_eq!(lock.matches("-starter\"").count(), 8, "the eight members");
     assert_eq!(
-        lock.replace("-starter\"", "\""),
-        read(&root, "Cargo.lock"),
+        unsuffixed(lock),
+        unsuffixed(read(&root, "Cargo.lock")),
         "only the members' versions change"
     );
     // The blanked modules allow the unused parameters their todo!()s leave.
@@ -135,7 +140,8 @@ fn a_starter_of_two_exercises_blanks_their_answers_and_copies_everything_else() 
             .count(),
         4
     );
-    assert!(readme.ends_with(&read(&root, "README.md")));
+    assert!(readme.ends_with(&read(&root, "README.md")) || root_is_a_starter);
+    assert_eq!(readme.matches("# Starter copy:").count(), 1);
     // A second starter cannot be written over the first.
     let again = starter_binary(&["--output", output.to_str().unwrap()]);
     assert_eq!(again.status.code(), Some(2));

@@ -253,7 +253,14 @@ fn write_starter(root: &Path, dir: &Path, chosen: &BTreeSet<u8>) -> Result<Strin
                 let members = workspace_members(root).map_err(failed)?;
                 own_locked_versions(&text, &members)
             }
-            (None, "README.md") => format!("{}{text}", readme_start(chosen)),
+            (None, "README.md") => {
+                // A starter's README: its own four lines replace the ones it was given.
+                let original = text
+                    .strip_prefix("# Starter copy:")
+                    .and_then(|t| t.split_once("\n---\n\n"))
+                    .map_or(text.as_str(), |(_, rest)| rest);
+                format!("{}{original}", readme_start(chosen))
+            }
             (None, _) => allow_unused_in_blanked_modules(&text, chosen)
                 .map_err(|m| failed(format!("exercises/src/lib.rs: {m}")))?,
         };
@@ -306,6 +313,8 @@ fn own_version(manifest: &str) -> Result<String, String> {
             .and_then(|v| v.strip_suffix('"'))
         {
             Some(version) if in_package && !done => {
+                // A starter made from a starter keeps its version.
+                let version = version.strip_suffix(VERSION_SUFFIX).unwrap_or(version);
                 lines.push(format!("version = \"{version}{VERSION_SUFFIX}\""));
                 done = true;
             }
