@@ -158,7 +158,7 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
     let file = dir.join("a_file");
     fs::write(&file, "not a folder").unwrap();
     let inside = workspace().join("docs").join("starter_here");
-    let cases: [(Vec<String>, &str); 6] = [
+    let mut cases: Vec<(Vec<String>, &str)> = vec![
         (
             vec![
                 "--output".into(),
@@ -178,15 +178,6 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
             "seven",
         ),
         (
-            vec![
-                "--output".into(),
-                fresh.display().to_string(),
-                "--exercises".into(),
-                starter::NOT_WRITTEN.first().map_or(18, |n| *n).to_string(),
-            ],
-            "nothing to blank",
-        ),
-        (
             vec!["--output".into(), full.display().to_string()],
             "not empty",
         ),
@@ -202,6 +193,18 @@ fn bad_input_names_what_is_wrong_exits_with_2_and_writes_nothing() {
             "inside the workspace",
         ),
     ];
+    // A list of exercises that are only placeholders (not written yet) has nothing to blank.
+    if let Some(placeholder) = starter::NOT_WRITTEN.first() {
+        cases.push((
+            vec![
+                "--output".into(),
+                fresh.display().to_string(),
+                "--exercises".into(),
+                placeholder.to_string(),
+            ],
+            "nothing to blank",
+        ));
+    }
     for (args, named) in cases {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let run = starter_binary(&args);
