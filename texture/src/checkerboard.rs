@@ -35,7 +35,9 @@
 //! Renders are deterministic and parallel by rows (rayon): jittered samples
 //! come from a generator seeded per pixel.
 
+use crate::catmull::{Subdivision, SurfaceView, catmull};
 use crate::footprint::{Footprint, LevelRule};
+use crate::mapping::LinearMap;
 use crate::mipmap::MipFilter;
 use crate::sampler::{Filter, FilteredTexture, Lookup, crow};
 use crate::texture::Texture;
@@ -54,6 +56,16 @@ pub const PERIOD: f64 = 2.0;
 /// The smallest `−sy` (how far below the horizon a film point looks): the
 /// horizon itself would be infinitely far.
 pub const HORIZON_CLAMP: f64 = 1e-9;
+
+/// The plane's (u, v) to the texture's (s, t): `(u, v)/PERIOD`.
+pub const TO_ST: LinearMap = LinearMap {
+    scale: Vec2::splat((1.0 / PERIOD) as f32),
+    offset: Vec2::ZERO,
+};
+
+/// The limits (in pixels) of Catmull's subdivision on the chart: too coarse (4, 2), his one
+/// pixel, and half a pixel (each halving quadruples the time: 0.5 takes about a minute a frame).
+pub const CATMULL_LIMITS: [f64; 4] = [4.0, 2.0, 1.0, 0.5];
 
 /// The analytic checkerboard: 1 where `⌊u/0.25⌋ + ⌊v/0.25⌋` is even, else 0
 /// ([`raytrace::checker::is_even_cell`] on `(u, v)` in units of checks).
@@ -132,8 +144,9 @@ impl Frame {
     }
 }
 
-/// The benchmark's methods: one lookup per pixel from its footprint, or several point samples.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The benchmark's methods: one lookup per pixel from its footprint, several point samples,
+/// or Catmull's subdivision of the plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Method {
     /// The nearest texel of level 0 at the pixel centre.
     Point,
@@ -149,6 +162,9 @@ pub enum Method {
     SummedArea,
     /// EWA, α = 2, maximum anisotropy 8.
     Ewa,
+    /// Catmull's prefilter: the plane subdivided until its pieces are small
+    /// enough by the rule, each piece's texels averaged ([`crate::catmull`]).
+    Catmull(Subdivision),
     /// `k × k` ordered-grid supersampling with point samples.
     Supersample {
         /// Samples per side.
@@ -177,6 +193,9 @@ impl Method {
             Method::SummedArea,
             Method::Ewa,
         ];
+        all.extend(
+            CATMULL_LIMITS.map(|limit| Method::Catmull(Subdivision::ProjectedSize { limit })),
+        );
         all.extend([2, 3, 4, 8, 16].map(|k| Method::Supersample { k }));
         all.push(Method::Supersample3Trilinear);
         all.push(Method::Jittered { k: 32 });
@@ -184,7 +203,8 @@ impl Method {
     }
 
     /// The method's name in the CSV: `point`, `bilinear`, `crow`, `mip_nearest`,
-    /// `trilinear`, `sat`, `ewa`, `ss`, `ss3_trilinear`, `jitter32`.
+    /// `trilinear`, `sat`, `ewa`, `catmull` (on the projected size),
+    /// `catmull_depth` (a fixed depth), `ss`, `ss3_trilinear`, `jitter32`.
     pub fn name(&self) -> String {
         match self {
             Method::Point => "point".into(),
@@ -194,16 +214,21 @@ impl Method {
             Method::Trilinear(_) => "trilinear".into(),
             Method::SummedArea => "sat".into(),
             Method::Ewa => "ewa".into(),
+            Method::Catmull(Subdivision::ProjectedSize { .. }) => "catmull".into(),
+            Method::Catmull(Subdivision::FixedDepth { .. }) => "catmull_depth".into(),
             Method::Supersample { .. } => "ss".into(),
             Method::Supersample3Trilinear => "ss3_trilinear".into(),
             Method::Jittered { k } => format!("jitter{k}"),
         }
     }
 
-    /// The method's parameter in the CSV: the level rule (`gl`, `pbrt`), `k`, or empty.
+    /// The method's parameter in the CSV: the level rule (`gl`, `pbrt`), `k`,
+    /// Catmull's limit in pixels or his fixed depth, or empty.
     pub fn param(&self) -> String {
         match self {
             Method::MipNearest(rule) | Method::Trilinear(rule) => rule.name().into(),
+            Method::Catmull(Subdivision::ProjectedSize { limit }) => limit.to_string(),
+            Method::Catmull(Subdivision::FixedDepth { depth }) => depth.to_string(),
             Method::Supersample { k } => k.to_string(),
             _ => String::new(),
         }
@@ -406,6 +431,7 @@ impl Checkerboard {
             ),
             Method::SummedArea => texture.sample(Filter::SummedArea, &centre()),
             Method::Ewa => texture.sample(Filter::Ewa(crate::ewa::Ewa::default()), &centre()),
+            Method::Catmull(subdivision) => catmull(self, &TO_ST, &texture.sat, subdivision, i, j),
             Method::Supersample { k } => {
                 let kf = k as f64;
                 point_samples(&mut (0..k * k).map(|m| {
@@ -510,6 +536,20 @@ impl Checkerboard {
                 / truth.len() as f64,
             texel_reads_per_pixel: frame.texel_reads as f64 / truth.len() as f64,
         }
+    }
+}
+
+/// The plane seen by the benchmark's camera, for [`catmull`]: `(u, v) ↔ (px, py)`.
+impl SurfaceView for Checkerboard {
+    /// `py = 1/(k·v)`, `px = (u/v + 1)/k`, `k = 2/W`: the inverse of [`Checkerboard::plane`].
+    fn film(&self, uv: DVec2) -> DVec2 {
+        let k = self.k();
+        DVec2::new((uv.x / uv.y + 1.0) / k, 1.0 / (k * uv.y))
+    }
+
+    /// [`Checkerboard::plane`].
+    fn surface(&self, film: DVec2) -> DVec2 {
+        self.plane(film.x, film.y)
     }
 }
 

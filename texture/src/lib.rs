@@ -15,7 +15,8 @@
 //! | [`footprint`] | a pixel's footprint in (s, t): the derivatives, the level of detail λ (OpenGL's and pbrt's rule) | | |
 //! | [`sampler`] | texture antialiasing behind one call: point, bilinear, Crow's four corners, mipmap, summed-area table, EWA; texel reads per lookup | | `fig5_30_texture_aliasing` |
 //! | [`mipmap`] | the pyramid of 2 × 2 box averages (odd sizes handled), mip-nearest and trilinear filtering | | `fig5_34_antialiasing` |
-//! | [`sat`] | Catmull's prefilter by a summed-area table: the exact box average over the footprint's bounding rectangle | | |
+//! | [`sat`] | Crow's summed-area table: the exact box average over any rectangle in 36 reads, and over the footprint's bounding rectangle | | |
+//! | [`catmull`] | Catmull's subdivision of the surface until a piece maps to one pixel, each piece's texels averaged; its convergence, cost and the failure of stopping early | | `chart_texture_filtering` |
 //! | [`ewa`] | the elliptically weighted average, an anisotropic filter beyond the chapter | | |
 //! | [`checkerboard`] | the receding-checkerboard benchmark: scene, exact ground truth, every method, the metrics | | `chart_texture_filtering` |
 //! | [`gl`] | the chapter's OpenGL texturing steps (5.4.4) as a small facade on the sampler and the rasterizer | | `fig5_35_opengl_quad` |
@@ -28,6 +29,7 @@ pub mod procedural;
 
 pub mod bump;
 
+pub mod catmull;
 pub mod checkerboard;
 pub mod ewa;
 pub mod footprint;

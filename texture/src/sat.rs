@@ -74,6 +74,11 @@ impl SummedAreaTable {
         }
     }
 
+    /// The texture's size in texels, `(width, height)`.
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
     /// Table entry at corner `(a, b)`, `0 ≤ a ≤ w`, `0 ≤ b ≤ h`.
     fn entry(&self, a: usize, b: usize) -> DVec3 {
         self.sums[b * (self.width as usize + 1) + a]

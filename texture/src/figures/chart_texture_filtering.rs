@@ -6,7 +6,8 @@
 //!   of a 512 × 256 image; texture 512 × 512 (64 texels per check), and a
 //!   second run with 128 × 128 (16 per check, so that the near rows magnify).
 //! - **Methods:** point, bilinear, Crow's four corners, mip-nearest (OpenGL
-//!   λ), trilinear (OpenGL λ and pbrt's), the summed-area table, EWA, k × k
+//!   λ), trilinear (OpenGL λ and pbrt's), the summed-area table, EWA,
+//!   Catmull's subdivision ([`crate::catmull`]) down to 4, 2, 1 and ½ pixel, k × k
 //!   ordered-grid supersampling with point samples (k = 2, 3, 4, 8, 16),
 //!   3 × 3 with a trilinear lookup per sample, 32 × 32 jittered.
 //! - **Ground truth:** the box-filtered pixel integral of the analytic
@@ -77,7 +78,8 @@ pub const FIGURE: Figure = Figure {
     for every texture-antialiasing method on the receding checkerboard (512 x 256, 512^2 \
     texture), log-log. Point sampling, bilinear and Crow's corners alias; mipmaps cut the \
     error for a few texel reads (pbrt's blurrier level less); the summed-area table and EWA \
-    keep more of the grazing rows; point supersampling converges at k^2 reads; 3 x 3 with a \
+    keep more of the grazing rows; Catmull's subdivision converges as its pieces shrink, at \
+    four times the cost per halving; point supersampling converges at k^2 reads; 3 x 3 with a \
     trilinear lookup per sample is the best of Fig. 5.34's four panels.",
     render,
 };
@@ -108,11 +110,17 @@ fn timed(scene: &Checkerboard, method: Method, texture: &FilteredTexture) -> (Fr
     (frame, best)
 }
 
-/// Whether `method` reads only the nearest texel of level 0 at film points.
+/// Whether `method` sees only the nearest-texel texture of level 0, which is the analytic
+/// checkerboard at both sizes: point samples of it, or Catmull's exact averages of it over
+/// pieces of the plane (through the summed-area table).
 fn point_sampled(method: Method) -> bool {
     matches!(
         method,
-        Method::Point | Method::Crow | Method::Supersample { .. } | Method::Jittered { .. }
+        Method::Point
+            | Method::Crow
+            | Method::Catmull(_)
+            | Method::Supersample { .. }
+            | Method::Jittered { .. }
     )
 }
 
@@ -249,9 +257,22 @@ fn measured(rows: &[Measurement], sigma: f64) -> String {
         (Some(a), Some(b)) => (a.error / b.error).ln() / 8f64.ln(),
         _ => f64::NAN,
     };
+    // Catmull's subdivision from the coarsest limit to the finest.
+    let catmull: Vec<&Measurement> = rows.iter().filter(|r| r.method == "catmull").collect();
+    let catmull = match (catmull.first(), catmull.last()) {
+        (Some(a), Some(b)) => format!(
+            " Catmull's subdivision from limit {} to {} pixel: RMSE {:.4} to {:.4}, time x{:.0}.",
+            a.param,
+            b.param,
+            a.error,
+            b.error,
+            b.seconds / a.seconds
+        ),
+        _ => String::new(),
+    };
     format!(
         "Measured: RMSE {}. Point supersampling's error falls as k^-{order:.2} from k = 2 to \
-         16. The truth's own noise is {sigma:.1e}. The Pareto front, fastest first: {}.",
+         16.{catmull} The truth's own noise is {sigma:.1e}. The Pareto front, fastest first: {}.",
         errors.join(", "),
         describe_pareto_front(rows)
     )
