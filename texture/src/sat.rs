@@ -232,4 +232,82 @@ mod tests {
             .value;
         assert!((v - mean).abs().max_element() < 1e-5);
     }
+
+    #[test]
+    fn a_box_average_reads_36_entries_whatever_its_size() {
+        // Crow's law: four corner integrals of 9 reads each, from one texel to a box
+        // of 4·10⁶ texels (over 10⁵ periods of the texture), and still exact.
+        let t = texture();
+        let sat = SummedAreaTable::new(&t);
+        for side in [1.0, 3.5, 40.0, 2000.0] {
+            let lo = DVec2::new(0.25, -0.5);
+            let hi = lo + DVec2::splat(side);
+            let lookup = sat.box_average(lo, hi);
+            assert_eq!(lookup.texel_reads, 36, "side {side}");
+            let slow = brute_force(&t, lo, hi);
+            assert!(
+                (lookup.value.as_dvec3() - slow).abs().max_element() < 1e-4,
+                "side {side}: {} vs {slow}",
+                lookup.value
+            );
+        }
+    }
+
+    /// A plane seen head-on, turned 45° on the film, `SCALE` texels per pixel.
+    struct Turned;
+
+    /// Texels per pixel of [`Turned`]: the pixel's pre-image spans 4 texels of `a + b`.
+    const SCALE: f64 = 2.0 * std::f64::consts::SQRT_2;
+
+    impl crate::catmull::SurfaceView for Turned {
+        fn film(&self, uv: DVec2) -> DVec2 {
+            DVec2::from_angle(-std::f64::consts::FRAC_PI_4).rotate(uv) / SCALE
+        }
+        fn surface(&self, film: DVec2) -> DVec2 {
+            DVec2::from_angle(std::f64::consts::FRAC_PI_4).rotate(film * SCALE)
+        }
+    }
+
+    #[test]
+    fn a_footprint_turned_45_degrees_is_blurred_by_its_bounding_rectangle_and_subdividing_it_cures_it()
+     {
+        use crate::catmull::{Subdivision, SurfaceView, catmull};
+        use crate::mapping::LinearMap;
+        // Diagonal stripes 4 texels wide in a + b; the pixel's pre-image is a square turned
+        // 45°, as wide as one stripe, and its bounding rectangle twice its area.
+        let t = Texture::from_fn(32, 32, |a, b| Vec3::splat((((a + b) / 4) % 2) as f32));
+        let sat = SummedAreaTable::new(&t);
+        let (i, j) = (5, 3);
+        let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+            .map(|(x, y)| Turned.surface(DVec2::new(i as f64 + x, j as f64 + y)));
+        let lo = corners.iter().copied().fold(DVec2::INFINITY, DVec2::min);
+        let hi = corners
+            .iter()
+            .copied()
+            .fold(DVec2::NEG_INFINITY, DVec2::max);
+        let n = 1000;
+        let mut exact = 0.0;
+        for a in 0..n {
+            for b in 0..n {
+                let film = DVec2::new(
+                    i as f64 + (a as f64 + 0.5) / n as f64,
+                    j as f64 + (b as f64 + 0.5) / n as f64,
+                );
+                let p = Turned.surface(film);
+                exact += t.texel(p.x.floor() as i64, p.y.floor() as i64).x as f64;
+            }
+        }
+        exact /= (n * n) as f64;
+        let bounding = sat.box_average(lo, hi).value.x as f64;
+        let to_st = LinearMap {
+            scale: glam::Vec2::splat(1.0 / 32.0),
+            offset: glam::Vec2::ZERO,
+        };
+        let subdivision = Subdivision::ProjectedSize { limit: 1.0 / 16.0 };
+        let subdivided = catmull(&Turned, &to_st, &sat, subdivision, i, j).value.x as f64;
+        assert!(
+            (bounding - exact).abs() > 0.1 && (subdivided - exact).abs() < 0.02,
+            "exact {exact}, bounding rectangle {bounding}, subdivided {subdivided}"
+        );
+    }
 }
