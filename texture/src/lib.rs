@@ -10,6 +10,7 @@
 //! |---|---|---|---|
 //! | [`texture`] | a 2D texture of texels, the (s, t) convention, wrap modes, point sampling | | |
 //! | [`procedural`] | "a colour at (s, t)" for images and formulas: checker, bricks, Perlin noise, fBm, turbulence; grass, sky, granite | | `fig5_26_grass_and_sky` |
+//! | [`figures::fig5_26_brick_wall`] | the chapter's eight polygons with image textures, the bricks loaded from `assets/bricks.png` | | `fig5_26_brick_wall` |
 //! | [`mapping`] | a surface's (u, v) to (s, t): linear maps, the sphere, the teapot's patches; the tracer's colour hook and the rasterizer's specular map | | `fig5_28_granite` |
 //! | [`bump`] | Blinn's bump mapping, analytic and from a height image, and its measured first-order error | (5.17)-(5.18) | `fig5_27_bump_spheres`, `fig5_28_granite` |
 //! | [`footprint`] | a pixel's footprint in (s, t): the derivatives, the level of detail λ (OpenGL's and pbrt's rule) | | |

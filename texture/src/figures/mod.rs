@@ -2,7 +2,9 @@
 //!
 //! Each module holds one figure's scene and rendering; its example
 //! (`cargo run --release -p texture --example <name>`) and the gallery both
-//! call it through [`ALL`]. The ray-traced figures (5.26-5.28) go through
+//! call it through [`ALL`]. Fig. 5.26 comes twice: the chapter's scene of
+//! eight polygons with image textures ([`fig5_26_brick_wall`]) and its grass and sky made
+//! procedurally ([`fig5_26_grass_and_sky`]). The ray-traced figures (5.26-5.28) go through
 //! [`ray_traced`]; Figs. 5.27 and 5.28 (and exercise 13) share the sphere of
 //! [`fig5_27_bump_spheres::SphereStudio`].
 
@@ -16,6 +18,7 @@ use raytrace::tracer::{Object, TraceSettings, Tracer, World};
 use shading::camera::Camera;
 use std::error::Error;
 
+pub mod fig5_26_brick_wall;
 pub mod fig5_26_grass_and_sky;
 pub mod fig5_27_bump_spheres;
 pub mod fig5_28_granite;
@@ -28,6 +31,7 @@ pub mod fig5_35_opengl_quad;
 
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
+    fig5_26_brick_wall::FIGURE,
     fig5_26_grass_and_sky::FIGURE,
     fig5_27_bump_spheres::FIGURE,
     fig5_28_granite::FIGURE,
