@@ -38,6 +38,10 @@
 //!   texel reads, a Gaussian, not a box) 0.041, far band 0.076: the only
 //!   single-lookup filter that keeps the grazing rows. EWA's near band (0.024)
 //!   is worse than the SAT's (0.013) because its Gaussian is not the truth's box.
+//! - **Catmull's subdivision** (36 reads a piece) 0.025 with pieces up to 4
+//!   pixels, 0.011 at one pixel (100 pieces per pixel, far band 0.015), 0.0046
+//!   at half a pixel: the most accurate deterministic filter, and the slowest
+//!   (at one pixel 230 times the SAT's time, as long as 32 × 32 jittered).
 //! - **Supersampling** with point samples converges as about 1/k: 2 × 2
 //!   0.109, 3 × 3 0.071, 4 × 4 0.056, 8 × 8 0.030, 16 × 16 0.016, at k²
 //!   reads; 32 × 32 jittered (1024 reads, seconds per frame) 0.0031.
@@ -79,7 +83,7 @@ pub const FIGURE: Figure = Figure {
     texture), log-log. Point sampling, bilinear and Crow's corners alias; mipmaps cut the \
     error for a few texel reads (pbrt's blurrier level less); the summed-area table and EWA \
     keep more of the grazing rows; Catmull's subdivision converges as its pieces shrink, at \
-    four times the cost per halving; point supersampling converges at k^2 reads; 3 x 3 with a \
+    about four times the texel reads per halving of its limit; point supersampling converges at k^2 reads; 3 x 3 with a \
     trilinear lookup per sample is the best of Fig. 5.34's four panels.",
     render,
 };
