@@ -13,7 +13,7 @@
 //!   [`Texture::load`] from [`lighting::output::assets_dir`] and repeated every
 //!   metre on every face of the wall.
 //! - **The grass and the sky** are images too, baked at run time from the
-//!   procedural [`Grass`] and [`Sky`] of Fig. 5.26's procedural twin
+//!   procedural [`Grass`](crate::procedural::Grass) and [`Sky`](crate::procedural::Sky) of Fig. 5.26's procedural twin
 //!   ([`super::fig5_26_grass_and_sky`]): the grass into a tileable 256² image
 //!   (four shifted copies cross-faded, so its repeats every 8 m have no seam),
 //!   the sky into one 640 × 128 image stretched over a backdrop 400 m wide and 81 m high.
@@ -32,7 +32,7 @@
 
 use super::{View, ray_traced};
 use crate::mapping::{LinearMap, Mapping, TextureHook};
-use crate::procedural::{ColorTexture, Grass, Perlin, Sky};
+use crate::procedural::ColorTexture;
 use crate::texture::Texture;
 use glam::{Vec2, Vec3};
 use lighting::figure::{Figure, FigureOutput};
@@ -143,16 +143,9 @@ fn textured(mesh: Mesh, material: Material, texture: &Texture, tile: Vec2) -> Ob
 // ANCHOR: render
 pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let bricks = Texture::load(assets_dir("texture")?.join("bricks.png"))?;
-    let grass = Grass {
-        noise: Perlin::new(526),
-        scale: 2.0,
-    };
+    let grass = super::fig5_26_grass_and_sky::grass();
     let grass = tileable(256, |s, t| grass.color(s, t));
-    let sky = Sky {
-        noise: Perlin::new(2026),
-        scale: 3.0,
-        cover: 0.45,
-    };
+    let sky = super::fig5_26_grass_and_sky::sky();
     // 6.5 units of noise across and 1 up, the backdrop is 400 m by 81 m.
     let sky = Texture::from_fn(640, 128, |a, b| {
         sky.color(6.5 * (a as f32 + 0.5) / 640.0, (b as f32 + 0.5) / 128.0)

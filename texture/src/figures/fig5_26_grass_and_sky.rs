@@ -72,24 +72,34 @@ fn textured_plane<T: ColorTexture + 'static>(
     }
 }
 
+/// The figure's grass: two greens mixed by fBm, blades of turbulence (also Fig. 5.26's brick wall's).
+pub fn grass() -> Grass {
+    Grass {
+        noise: Perlin::new(526),
+        scale: 2.0,
+    }
+}
+
+/// The figure's sky: fBm clouds over 45% of it (also Fig. 5.26's brick wall's).
+pub fn sky() -> Sky {
+    Sky {
+        noise: Perlin::new(2026),
+        scale: 3.0,
+        cover: 0.45,
+    }
+}
+
 /// Renders the figure into `out_dir`.
 // ANCHOR: render
 pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
-    let grass = Grass {
-        noise: Perlin::new(526),
-        scale: 2.0,
-    };
+    let grass = grass();
     let ground_material = Material {
         k_a: 0.35,
         k_d: 0.9,
         ..Material::default()
     };
     let ground = textured_plane(Vec3::ZERO, Vec3::Y, ground_material, grass, 4.0);
-    let sky = Sky {
-        noise: Perlin::new(2026),
-        scale: 3.0,
-        cover: 0.45,
-    };
+    let sky = sky();
     // The clouds show their texture's colour: ambient only.
     let cloud_material = Material {
         k_a: 1.0,
