@@ -52,7 +52,7 @@ pub const EXERCISES: std::ops::RangeInclusive<u8> = 1..=20;
 /// listed really is a placeholder (no markers, no tests), so an exercise
 /// that gets its answer must leave this list, and then has to meet every
 /// rule the others meet.
-pub const NOT_WRITTEN: &[u8] = &[18];
+pub const NOT_WRITTEN: &[u8] = &[];
 
 /// Where an exercise's answer starts (after `// ` in Rust, inside `<!-- -->` in Markdown).
 pub const START: &str = "ANSWER:";
