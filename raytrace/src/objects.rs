@@ -141,6 +141,13 @@ impl Primitive for ScenePrimitive {
             ScenePrimitive::Triangle(triangle) => triangle.slab(n),
         }
     }
+
+    fn supporting_normal(&self) -> Option<Vec3> {
+        match self {
+            ScenePrimitive::Sphere(_) => None,
+            ScenePrimitive::Triangle(triangle) => triangle.supporting_normal(),
+        }
+    }
 }
 
 impl Shape for Sphere {

@@ -30,7 +30,7 @@
 //!
 //! | field | meaning |
 //! |---|---|
-//! | `render.accelerator` | the acceleration structure the tracer finds its hits with (section 5.3.5): `brute_force`, `bvh_median`, `bvh_sah` (the default), `kdop3`, `kdop7`, `kdop13`, `grid`, `kdtree` or `octree` ([`AcceleratorKind`]); every one gives the same image |
+//! | `render.accelerator` | the acceleration structure the tracer finds its hits with (section 5.3.5): `brute_force`, `bvh_median`, `bvh_sah` (the default), `kdop3`, `kdop7`, `kdop13`, `grid`, `kdtree`, `bsp` or `octree` ([`AcceleratorKind`]); every one gives the same image |
 //! | `lights`: `{ "type": "area", corner, edge_u, edge_v, samples_u, samples_v, intensity }` | a rectangle of `samples_u × samples_v` point lights ([`AreaLight`]) |
 //! | `objects`: `{ "type": "sphereflake", center, radius, levels, material }` | Haines' sphereflake of `levels` levels below its root sphere ([`crate::sphereflake`]; `levels` ≤ 6) |
 //! | `transform_to_world.translation` | a translation after `matrix_rows` |

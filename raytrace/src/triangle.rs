@@ -358,6 +358,12 @@ impl Primitive for Triangle {
         }
         slab
     }
+
+    /// The unit normal of the triangle's plane, `None` for a degenerate triangle.
+    fn supporting_normal(&self) -> Option<Vec3> {
+        let [a, b, c] = self.vertices;
+        (b - a).cross(c - a).try_normalize()
+    }
 }
 
 #[cfg(test)]

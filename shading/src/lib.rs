@@ -28,6 +28,7 @@
 //! | [`flat`] | flat shading: one intensity per triangle | | Fig. 5.12 |
 //! | [`gouraud`] | Gouraud shading: intensities at the vertices, interpolated along edges and scan lines | | Fig. 5.14 |
 //! | [`phong_shading`] | Phong shading: normals interpolated and renormalised, lighting per pixel | | Fig. 5.16 |
+//! | [`shadow`] | section 5.3.3 on the rasterizer: the z-buffer method (shadow maps: bias, slope-scaled bias, PCF) and the shadow-polygon method (shadow volumes: z-pass, z-fail, caps, open silhouettes) | (5.15)-(5.16) | Chart 5.3.4 (in `raytrace`) |
 //! | [`figures`] | this section's figures, table and chart, in chapter order | | every example but `frame_rate` |
 //!
 //! The rasterizer's benchmark scene (`shared/bench/raster.md`: its camera in
@@ -51,6 +52,8 @@ pub mod flat;
 pub mod gouraud;
 pub mod phong_shading;
 pub mod shade;
+
+pub mod shadow;
 
 pub use mesh::Mesh;
 pub use shade::{Scene, ShadingMode};

@@ -96,6 +96,16 @@ struct KdNode {
 
 const LEAF: u32 = 3;
 
+/// One node seen from outside: a cut (the *below* child is the next node) or a leaf.
+pub(crate) enum KdCut<'a> {
+    Split {
+        axis: usize,
+        position: f32,
+        above: u32,
+    },
+    Leaf(&'a [u32]),
+}
+
 impl KdNode {
     fn leaf(first: usize, count: usize) -> KdNode {
         KdNode {
@@ -177,6 +187,32 @@ impl<P: Primitive> KdTree<P> {
     /// The number of nodes, interior and leaves.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// Node `index`: a cut, or a leaf's primitive ids (what [`BspTree::from`](super::bsp::BspTree) reads).
+    pub(crate) fn cut(&self, index: usize) -> KdCut<'_> {
+        let n = self.nodes[index];
+        let axis = (n.word & 3) as usize;
+        if axis as u32 == LEAF {
+            let first = n.payload as usize;
+            KdCut::Leaf(&self.indices[first..first + (n.word >> 2) as usize])
+        } else {
+            KdCut::Split {
+                axis,
+                position: f32::from_bits(n.payload),
+                above: n.word >> 2,
+            }
+        }
+    }
+
+    /// The primitives, as the leaves' ids number them.
+    pub(crate) fn primitives(&self) -> &[P] {
+        &self.primitives
+    }
+
+    /// The box around every primitive: the root's cell.
+    pub(crate) fn bounds(&self) -> Aabb {
+        self.bounds
     }
 
     /// Walks the leaves the ray passes through, front to back.

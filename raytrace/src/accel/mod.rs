@@ -16,6 +16,7 @@
 //! | [`bvh`] | bounding volume hierarchy of boxes, median split or surface area heuristic, 32-byte nodes | `bvh_median`, `bvh_sah` |
 //! | [`kdop`] | the chapter's "parallel 2n-hedra": Kay-Kajiya slabs (k-DOPs) with 3, 7 or 13 directions on the SAH tree | `kdop3`, `kdop7`, `kdop13` |
 //! | [`grid`] | uniform grid, about 4 cells per primitive, walked by 3D-DDA (Amanatides-Woo) with a per-ray mailbox | `grid` |
+//! | [`bsp`] | the BSP tree with arbitrary planes: an auto-partition (each cut is the plane of one of the node's triangles), axis-aligned cuts where none separates | `bsp` |
 //! | [`kdtree`] | the BSP tree as a kd-tree: axis-aligned cuts by the surface area heuristic, front-to-back with a stack | `kdtree` |
 //! | [`octree`] | octree: cubes cut at their centres down to 8 primitives, children visited in ray order | `octree` |
 //! | [`primary_rays`] | the benchmark of `shared/bench/primary-rays.md`: its teapot, camera, rays and checksums | |
@@ -69,6 +70,7 @@ use crate::triangle::{Triangle, WatertightRay};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+pub mod bsp;
 pub mod bvh;
 pub mod grid;
 pub mod kdop;
@@ -200,6 +202,13 @@ pub trait Primitive: Bounded + Clone + Send + Sync {
             slab.hi = slab.hi.max(s + error);
         }
         slab
+    }
+
+    /// The plane the primitive lies in, as a unit normal `n`: the candidate
+    /// cut a BSP auto-partition ([`bsp`]) takes from it. `None` (the
+    /// default) for a primitive that is not flat, such as a sphere.
+    fn supporting_normal(&self) -> Option<Vec3> {
+        None
     }
 }
 
@@ -386,7 +395,7 @@ impl<P: Primitive> Accelerator<P> for BruteForce<P> {
 /// let kind: AcceleratorKind = "kdop7".parse().unwrap();
 /// assert_eq!(kind, AcceleratorKind::Kdop7);
 /// assert_eq!(kind.to_string(), "kdop7");
-/// assert!("bsp".parse::<AcceleratorKind>().unwrap_err().contains("bvh_sah"));
+/// assert!("bsp_tree".parse::<AcceleratorKind>().unwrap_err().contains("bvh_sah"));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -409,13 +418,15 @@ pub enum AcceleratorKind {
     /// [`kdtree::KdTree`].
     #[serde(rename = "kdtree")]
     KdTree,
+    /// [`bsp::BspTree`]: the auto-partition.
+    Bsp,
     /// [`octree::Octree`].
     Octree,
 }
 
 impl AcceleratorKind {
     /// Every structure, brute force first.
-    pub const ALL: [AcceleratorKind; 9] = [
+    pub const ALL: [AcceleratorKind; 10] = [
         AcceleratorKind::BruteForce,
         AcceleratorKind::BvhMedian,
         AcceleratorKind::BvhSah,
@@ -424,6 +435,7 @@ impl AcceleratorKind {
         AcceleratorKind::Kdop13,
         AcceleratorKind::Grid,
         AcceleratorKind::KdTree,
+        AcceleratorKind::Bsp,
         AcceleratorKind::Octree,
     ];
 
@@ -438,6 +450,7 @@ impl AcceleratorKind {
             AcceleratorKind::Kdop13 => "kdop13",
             AcceleratorKind::Grid => "grid",
             AcceleratorKind::KdTree => "kdtree",
+            AcceleratorKind::Bsp => "bsp",
             AcceleratorKind::Octree => "octree",
         }
     }
@@ -466,6 +479,7 @@ impl AcceleratorKind {
             AcceleratorKind::Kdop13 => Box::new(kdop::KDopBvh::<13, P>::new(primitives)),
             AcceleratorKind::Grid => Box::new(grid::UniformGrid::new(primitives)),
             AcceleratorKind::KdTree => Box::new(kdtree::KdTree::new(primitives)),
+            AcceleratorKind::Bsp => Box::new(bsp::BspTree::new(primitives)),
             AcceleratorKind::Octree => Box::new(octree::Octree::new(primitives)),
         }
     }

@@ -46,7 +46,7 @@ struct Args {
     linear: bool,
 
     /// The acceleration structure: brute_force, bvh_median, bvh_sah, kdop3, kdop7, kdop13 (a k-DOP of
-    /// 3, 7 or 13 slab directions), grid, kdtree or octree. Every one gives the same image
+    /// 3, 7 or 13 slab directions), grid, kdtree, bsp or octree. Every one gives the same image
     /// [default: the scene's render.accelerator, else bvh_sah, the fastest].
     #[arg(long, value_name = "NAME")]
     accelerator: Option<AcceleratorKind>,
