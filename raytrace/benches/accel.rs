@@ -10,7 +10,9 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_main};
 use raytrace::Ray;
+use raytrace::accel::bsp::BspTree;
 use raytrace::accel::bvh::Bvh;
+use raytrace::accel::kdtree::KdTree;
 use raytrace::accel::kdop::{Kdop7, Kdop13};
 use raytrace::accel::primary_rays::{PrimaryRays, benchmark_teapot, mesh_triangles};
 use raytrace::accel::{Accelerator, Stats};
@@ -76,6 +78,8 @@ fn build(c: &mut Criterion) {
     });
     group.bench_function("bvh_sah", |b| b.iter(|| Bvh::sah(black_box(&triangles))));
     group.bench_function("kdop13", |b| b.iter(|| Kdop13::new(black_box(&triangles))));
+    group.bench_function("kdtree", |b| b.iter(|| KdTree::new(black_box(&triangles))));
+    group.bench_function("bsp", |b| b.iter(|| BspTree::new(black_box(&triangles))));
     group.bench_function("bvh_crate", |b| {
         b.iter(|| {
             let mut shapes = crate_shapes(&triangles);
@@ -109,6 +113,8 @@ fn trace(c: &mut Criterion) {
     bench_trace(&mut group, &Bvh::median(&triangles), &rays);
     bench_trace(&mut group, &Bvh::sah(&triangles), &rays);
     bench_trace(&mut group, &Kdop7::new(&triangles), &rays);
+    bench_trace(&mut group, &KdTree::new(&triangles), &rays);
+    bench_trace(&mut group, &BspTree::new(&triangles), &rays);
     let mut shapes = crate_shapes(&triangles);
     let crate_bvh = bvh::bvh::Bvh::build(&mut shapes);
     group.bench_function(BenchmarkId::from_parameter("bvh_crate"), |b| {

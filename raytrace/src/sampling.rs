@@ -23,6 +23,17 @@
 //!   so every pixel's rays — and the image — are the same, bit for bit,
 //!   whatever the number of threads or the order the pixels are rendered in.
 //!
+//! - **statistical ray tracing**: random rays one at a time, until the mean
+//!   is known well enough: after each ray the 95 % confidence interval of the
+//!   mean colour, `mean ± 1.96·s/√n` (`s` the sample standard deviation of
+//!   the `n` colours, per channel), is compared with a tolerance, and the
+//!   pixel stops when it is narrower in every channel (or at a maximum). Flat
+//!   pixels stop at the minimum, edges and noisy ones take many rays. Its
+//!   failure: where the first few rays agree by chance (all of them miss a
+//!   small feature), `s = 0` and the interval has no width, so the pixel
+//!   stops at once with the wrong colour; the minimum count is the remedy
+//!   (`statistical_sampling_with_two_rays_minimum_stops_on_a_chance_agreement`).
+//!
 //! Every sampler calls `radiance(x, y)` with image-plane coordinates in
 //! pixels (`x` right, `y` down from the image's top-left corner, as
 //! [`crate::camera::ViewingTransform::primary_ray`] takes them).
@@ -54,6 +65,61 @@ pub enum Sampler {
         /// Mixed with the pixel's `(i, j)` to seed its random numbers.
         seed: u64,
     },
+    /// Random rays until the 95 % confidence interval of the mean is narrower than `half_width`.
+    Statistical {
+        /// Rays always traced before the interval is looked at, ≥ 2.
+        min_rays: u32,
+        /// Rays at most.
+        max_rays: u32,
+        /// Stop when `1.96·s/√n ≤ half_width` in every channel.
+        half_width: f32,
+        /// Mixed with the pixel's `(i, j)` to seed its random numbers.
+        seed: u64,
+    },
+}
+
+/// The 95 % normal quantile: the interval `mean ± Z_95·s/√n` holds the true mean 95 % of the time.
+pub const Z_95: f32 = 1.96;
+
+/// The running mean and spread of a pixel's colours (Welford's update, stable in `f32`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunningMean {
+    /// Colours seen.
+    pub n: u32,
+    /// Their mean.
+    pub mean: Color,
+    /// The sum of squared differences from the mean, per channel.
+    m2: Color,
+}
+
+impl RunningMean {
+    /// Adds one colour.
+    pub fn add(&mut self, c: Color) {
+        self.n += 1;
+        let delta = c - self.mean;
+        self.mean += delta / self.n as f32;
+        self.m2 += delta * (c - self.mean);
+    }
+
+    /// The half-width `Z_95·s/√n` of the 95 % confidence interval of the mean, per channel (∞ below 2 colours).
+    ///
+    /// ```
+    /// use raytrace::sampling::RunningMean;
+    /// use glam::Vec3;
+    /// let mut m = RunningMean::default();
+    /// for c in [0.0, 1.0, 0.0, 1.0] {
+    ///     m.add(Vec3::splat(c));
+    /// }
+    /// // s² = 1/3 (4 colours, unbiased), so 1.96·√(1/3)/2 = 0.566.
+    /// assert!((m.half_width().x - 0.566).abs() < 1e-3);
+    /// ```
+    pub fn half_width(&self) -> Color {
+        if self.n < 2 {
+            return Color::splat(f32::INFINITY);
+        }
+        let variance = self.m2 / (self.n - 1) as f32;
+        Z_95 * (variance / self.n as f32).max(Color::ZERO).powf(0.5)
+    }
 }
 
 /// A pixel's colour and the number of rays it took.
@@ -142,6 +208,25 @@ impl Sampler {
                 PixelSample {
                     color: sum / (n * n) as f32,
                     rays: n * n,
+                }
+            }
+            Sampler::Statistical {
+                min_rays,
+                max_rays,
+                half_width,
+                seed,
+            } => {
+                let (min_rays, max_rays) = (min_rays.max(2), max_rays.max(min_rays.max(2)));
+                let mut rng = SplitMix64::for_pixel(i, j, seed);
+                let mut mean = RunningMean::default();
+                while mean.n < max_rays
+                    && (mean.n < min_rays || mean.half_width().max_element() > half_width)
+                {
+                    mean.add(radiance(x0 + rng.next_f32(), y0 + rng.next_f32()));
+                }
+                PixelSample {
+                    color: mean.mean,
+                    rays: mean.n,
                 }
             }
         }
@@ -281,5 +366,66 @@ mod tests {
             Vec3::ZERO
         });
         assert_ne!(first, neighbour);
+    }
+
+    /// A pixel whose left quarter is white: a small feature (true mean 0.25).
+    fn quarter(x: f32, _y: f32) -> Color {
+        if x.fract() < 0.25 { Vec3::ONE } else { Vec3::ZERO }
+    }
+
+    fn statistical(min_rays: u32, half_width: f32) -> Sampler {
+        Sampler::Statistical {
+            min_rays,
+            max_rays: 1024,
+            half_width,
+            seed: 11,
+        }
+    }
+
+    #[test]
+    fn statistical_sampling_stops_at_the_minimum_where_the_pixel_is_flat() {
+        let s = statistical(8, 0.01).sample_pixel(3, 4, |_, _| Vec3::splat(0.7));
+        assert_eq!((s.rays, s.color), (8, Vec3::splat(0.7)));
+    }
+
+    #[test]
+    fn statistical_sampling_stops_when_the_confidence_interval_is_narrow_enough() {
+        // A half-covered pixel: s ≈ 0.5, so 1.96·0.5/√n ≤ 0.05 at n ≈ 384.
+        let half = |x: f32, _y: f32| if x.fract() < 0.5 { Vec3::ONE } else { Vec3::ZERO };
+        let mut covered = 0;
+        for i in 0..100 {
+            let s = statistical(8, 0.05).sample_pixel(i, 0, half);
+            assert!((330..=450).contains(&s.rays), "{} rays", s.rays);
+            covered += usize::from((s.color.x - 0.5).abs() <= 0.05);
+        }
+        // The interval holds the true mean about 95 % of the time.
+        assert!(covered >= 88, "{covered} of 100");
+        // Halving the tolerance takes about four times the rays.
+        let finer = Sampler::Statistical {
+            min_rays: 8,
+            max_rays: 4096,
+            half_width: 0.025,
+            seed: 11,
+        }
+        .sample_pixel(0, 0, half);
+        assert!((1350..=1750).contains(&finer.rays), "{} rays", finer.rays);
+    }
+
+    #[test]
+    fn statistical_sampling_with_two_rays_minimum_stops_on_a_chance_agreement() {
+        let missed = |min_rays: u32| {
+            (0..400)
+                .filter(|&i| {
+                    let s = statistical(min_rays, 0.05).sample_pixel(i, 7, quarter);
+                    s.color == Vec3::ZERO
+                })
+                .count()
+        };
+        // Failure: both first rays miss the quarter (p = 0.75² = 0.56): s = 0, the pixel stops black.
+        let two = missed(2);
+        assert!(two > 180, "{two} of 400 missed");
+        // Remedy: a minimum of 16 rays, all of which miss with p = 0.75¹⁶ = 1 %.
+        let sixteen = missed(16);
+        assert!(sixteen < 15, "{sixteen} of 400 missed");
     }
 }

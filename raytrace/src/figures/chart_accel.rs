@@ -2,7 +2,7 @@
 //! per ray, from a thousand to a million triangles (section 5.3.5).
 //!
 //! For every structure of `raytrace::accel` (brute force only up to 16,384
-//! triangles, the k-DOPs, the kd-tree and the octree up to 262,144) and
+//! triangles, the BSP auto-partition up to 65,536, the k-DOPs, the kd-tree and the octree up to 262,144) and
 //! four families of scenes, it measures the build time, the trace time per
 //! primary ray (one thread, the best of 3 passes; a structure so slow that
 //! a pass would take more than 0.05 s traces every 2nd ... 64th ray, once), the node tests (boxes, slabs, cells or
@@ -43,6 +43,7 @@
 //! ray), `chart_accel.svg` (the teapot: four panels), `chart_accel_scenes.svg`
 //! (the other scenes) and `chart_accel_estimate.csv` (the estimate).
 
+use crate::accel::bsp::BspTree;
 use crate::accel::bvh::Bvh;
 use crate::accel::grid::UniformGrid;
 use crate::accel::kdop::{Kdop3, Kdop7, Kdop13};
@@ -85,7 +86,7 @@ const PASSES: usize = 3;
 type Build = fn(&[Triangle]) -> Box<dyn Accelerator>;
 
 /// Every structure, by its `name()`, with the largest scene it is charted on (to keep the chart fast).
-const STRUCTURES: [(&str, Build, usize); 9] = [
+const STRUCTURES: [(&str, Build, usize); 10] = [
     ("brute_force", |t| Box::new(BruteForce::new(t)), 16_384),
     ("bvh_median", |t| Box::new(Bvh::median(t)), 1 << 20),
     ("bvh_sah", |t| Box::new(Bvh::sah(t)), 1 << 20),
@@ -94,6 +95,7 @@ const STRUCTURES: [(&str, Build, usize); 9] = [
     ("kdop13", |t| Box::new(Kdop13::new(t)), 1 << 18),
     ("grid", |t| Box::new(UniformGrid::new(t)), 1 << 20),
     ("kdtree", |t| Box::new(KdTree::new(t)), 1 << 18),
+    ("bsp", |t| Box::new(BspTree::new(t)), 1 << 16),
     ("octree", |t| Box::new(Octree::new(t)), 1 << 18),
 ];
 

@@ -14,7 +14,9 @@
 //!   level of subdivision (three rays, then the 3 × 3 grid) and with two
 //!   (each of the nine cells again three rays, then its own 3 × 3);
 //!   jittered sampling with 2 × 2, 3 × 3, 4 × 4 and 8 × 8 cells (4, 9, 16
-//!   and 64 rays), seeded per pixel.
+//!   and 64 rays), seeded per pixel; statistical ray tracing (random rays
+//!   until the 95 % confidence interval of the mean is narrower than 0.2,
+//!   0.1, 0.05, 0.025 in every channel; at least 8 rays, at most 256).
 //! - **Reference:** 16 × 16 jittered (256 rays per pixel) with another seed.
 //!   It has noise of its own: a second reference with a third seed differs
 //!   from it by an RMSE of `√2·σ`, and the example prints σ, the floor
@@ -89,7 +91,8 @@ pub const FIGURE: Figure = Figure {
     label: "Chart 5.3.1",
     caption: "RMSE against a 256-ray jittered reference, against seconds per \
     160 x 120 image of the framework scene, for one ray and regular 2x2-4x4 grids, adaptive \
-    supersampling with one and two levels at thresholds 0.3-0.01, and jittered 4-64 rays (point \
+    supersampling with one and two levels at thresholds 0.3-0.01, jittered 4-64 rays, and \
+    statistical ray tracing to 95% confidence half-widths 0.2-0.025 (point \
     labels: rays per pixel). Adaptive with one level is the cheapest at moderate errors but \
     stalls short of 3 x 3; below that, jittered grids reach each error with the fewest rays.",
     render,
@@ -142,6 +145,15 @@ fn methods() -> Vec<Row> {
     for n in [2, 3, 4, 8] {
         let sampler = Sampler::Jittered { n, seed: SEED };
         rows.push(row("jittered", format!("{n}x{n}"), sampler));
+    }
+    for half_width in [0.2, 0.1, 0.05, 0.025] {
+        let sampler = Sampler::Statistical {
+            min_rays: 8,
+            max_rays: 256,
+            half_width,
+            seed: SEED,
+        };
+        rows.push(row("statistical", half_width.to_string(), sampler));
     }
     rows
 }

@@ -15,6 +15,8 @@ use std::path::{Path, PathBuf};
 pub mod fig5_17_glass_and_mirror;
 pub mod fig5_18_ray_casting;
 pub mod fig5_21_shadows;
+
+pub mod chart_shadows;
 pub mod fig5_22_supersampling;
 
 pub mod chart_antialiasing;
@@ -32,6 +34,7 @@ pub const ALL: &[Figure] = &[
     fig5_17_glass_and_mirror::FIGURE,
     fig5_18_ray_casting::FIGURE,
     fig5_21_shadows::FIGURE,
+    chart_shadows::FIGURE,
     fig5_22_supersampling::FIGURE,
     chart_antialiasing::FIGURE,
     chart_accel::FIGURE,
