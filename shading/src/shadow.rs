@@ -82,11 +82,12 @@ pub fn view_surfaces(
 pub enum Bias {
     /// The same offset everywhere.
     Constant(f32),
-    /// `constant + slope · texel · tan θ`: `texel` the width one texel covers
-    /// at the point's distance, `θ` the angle between the surface normal and
-    /// the direction to the light (`tan θ` at most 10). A surface tilted by
+    /// `constant + slope · texel · tan θ · (1 + r)`: `texel` the width one
+    /// texel covers at the point's distance, `θ` the angle between the
+    /// surface normal and the direction to the light (`tan θ` at most 10),
+    /// `r` the PCF radius (0 for [`Filter::Nearest`]). A surface tilted by
     /// `θ` changes depth by `texel · tan θ` across one texel: the error the
-    /// bias must cover.
+    /// bias must cover, and `r` texels more for the farthest texel PCF reads.
     SlopeScaled {
         /// The offset for a surface facing the light.
         constant: f32,
@@ -164,20 +165,21 @@ impl ShadowMap {
         }
         let screen = Viewport::new(self.resolution, self.resolution).to_screen(clip.truncate() / clip.w);
         let depth = -transform_point(&self.view, position).z;
+        let radius = match filter {
+            Filter::Nearest => 0,
+            Filter::Pcf { radius } => radius as i64,
+        };
         let offset = match bias {
             Bias::Constant(c) => c,
+            // PCF compares texels up to r away too, whose depth differs by r·texel·tan θ more.
             Bias::SlopeScaled { constant, slope } => {
                 let to_light = (self.light.look_from - position).normalize_or_zero();
                 let cos = normal.dot(to_light).abs().max(0.0995); // tan θ ≤ 10
                 let tan = (1.0 - cos * cos).sqrt() / cos;
                 let texel = 2.0 * depth * (0.5 * self.light.vfov.to_radians()).tan()
                     / self.resolution as f32;
-                constant + slope * texel * tan
+                constant + slope * texel * tan * (1 + radius) as f32
             }
-        };
-        let radius = match filter {
-            Filter::Nearest => 0,
-            Filter::Pcf { radius } => radius as i64,
         };
         let (i, j) = (screen.x.floor() as i64, screen.y.floor() as i64);
         let n = self.resolution as i64;
@@ -382,21 +384,21 @@ mod tests {
         on_plate.x.abs() < 0.5 && on_plate.z.abs() < 0.5
     }
 
-    /// The fraction of floor pixels whose stencil says otherwise than the exact answer.
+    /// The floor pixels whose stencil says otherwise than the exact answer, as a fraction of the true shadow's pixels.
     fn volume_error(eye: Vec3, silhouette: Silhouette, counting: Counting) -> f64 {
         let scene = floor_and_plate(plate());
         let cam = camera(eye);
         let view = view_surfaces(&scene, &cam, 64, 64);
         let volume = ShadowVolume::new(&plate(), LIGHT, 20.0, silhouette);
         let stencil = volume.stencil(&cam, &view, counting);
-        let (mut wrong, mut floor) = (0, 0);
+        let (mut wrong, mut shadow) = (0, 0);
         for (point, count) in view.pixels().iter().zip(&stencil) {
             if let Some(point) = point.filter(|p| p.position.y < 0.5) {
-                floor += 1;
+                shadow += usize::from(truly_shadowed(point.position));
                 wrong += usize::from((*count != 0) != truly_shadowed(point.position));
             }
         }
-        wrong as f64 / floor as f64
+        wrong as f64 / shadow as f64
     }
 
     #[test]
@@ -406,12 +408,12 @@ mod tests {
         let open = ShadowVolume::new(&plate(), LIGHT, 20.0, Silhouette::FacePairs);
         assert_eq!(open.side_triangles, 0);
         let failed = volume_error(eye, Silhouette::FacePairs, Counting::ZPass);
-        assert!(failed > 0.05, "{failed}");
+        assert!(failed > 0.95, "{failed}"); // the whole shadow is lost
         // Remedy: its four boundary edges become the sides; the shadow is exact up to edge pixels.
         let closed = ShadowVolume::new(&plate(), LIGHT, 20.0, Silhouette::WithBoundary);
         assert_eq!(closed.side_triangles, 8);
         let fixed = volume_error(eye, Silhouette::WithBoundary, Counting::ZPass);
-        assert!(fixed < 0.01, "{fixed}");
+        assert!(fixed < 0.1, "{fixed}");
     }
 
     #[test]
@@ -420,15 +422,15 @@ mod tests {
         let eye = Vec3::new(0.05, 0.6, 0.1);
         let z_pass = volume_error(eye, Silhouette::WithBoundary, Counting::ZPass);
         let z_fail = volume_error(eye, Silhouette::WithBoundary, Counting::ZFail);
-        assert!(z_pass > 0.5, "z-pass {z_pass}"); // every count is off by one: lit and shadow swap
-        assert!(z_fail < 0.01, "z-fail {z_fail}");
+        assert!(z_pass > 0.9, "z-pass {z_pass}"); // every count is off by one: lit and shadow swap
+        assert!(z_fail < 0.05, "z-fail {z_fail}");
         // Outside the volume the two agree.
         let outside = Vec3::new(0.0, 6.0, 6.0);
         let (a, b) = (
             volume_error(outside, Silhouette::WithBoundary, Counting::ZPass),
             volume_error(outside, Silhouette::WithBoundary, Counting::ZFail),
         );
-        assert!(a < 0.01 && b < 0.01, "{a} {b}");
+        assert!(a < 0.1 && b < 0.1, "{a} {b}");
     }
 
     #[test]
@@ -486,6 +488,12 @@ mod tests {
     /// Against the exact answer on the floor: (lit points shadowed, shadowed points lit, mean |f − exact|),
     /// the first two as fractions of the lit and of the shadowed floor points.
     fn map_errors(resolution: u32, bias: Bias, filter: Filter) -> (f64, f64, f64) {
+        let (acne, loose, mean, _) = map_errors_and_soft(resolution, bias, filter);
+        (acne, loose, mean)
+    }
+
+    /// [`map_errors`], and the fraction of floor points with `0 < f < 1`.
+    fn map_errors_and_soft(resolution: u32, bias: Bias, filter: Filter) -> (f64, f64, f64, f64) {
         let scene = floor_and_box();
         let cam = camera(Vec3::new(-1.0, 5.0, 5.0));
         let view = view_surfaces(&scene, &cam, 128, 128);
@@ -498,7 +506,7 @@ mod tests {
             ..Camera::default()
         };
         let map = ShadowMap::render(&scene, &light, resolution);
-        let (mut lit, mut shadowed, mut acne, mut loose, mut total) = (0, 0, 0, 0, 0.0);
+        let (mut lit, mut shadowed, mut acne, mut loose, mut total, mut soft) = (0, 0, 0, 0, 0.0, 0);
         for point in view.pixels().iter().flatten() {
             if point.position.y > 1e-3 {
                 continue; // the floor only
@@ -506,6 +514,7 @@ mod tests {
             let f = map.lit(point.position, point.normal, bias, filter);
             let exact = if behind_the_box(point.position) { 0.0 } else { 1.0 };
             total += f64::from((f - exact).abs());
+            soft += usize::from(f > 0.0 && f < 1.0);
             if exact == 1.0 {
                 lit += 1;
                 acne += usize::from(f < 0.5);
@@ -515,7 +524,12 @@ mod tests {
             }
         }
         let n = (lit + shadowed) as f64;
-        (acne as f64 / lit as f64, loose as f64 / shadowed as f64, total / n)
+        (
+            acne as f64 / lit as f64,
+            loose as f64 / shadowed as f64,
+            total / n,
+            soft as f64 / n,
+        )
     }
 
     const SLOPE_SCALED: Bias = Bias::SlopeScaled {
@@ -534,21 +548,29 @@ mod tests {
 
     #[test]
     fn too_much_bias_detaches_the_shadow_from_the_box_and_a_slope_scaled_bias_does_not() {
-        // A constant bias of 0.6 world units: free of acne, but the shadow starts only
-        // where the box's top edge projects, far from the box's foot (peter-panning).
-        let (acne, loose, _) = map_errors(256, Bias::Constant(0.6), Filter::Nearest);
+        // A constant bias of 1.5 world units, more than the box is thick along the light's
+        // rays: free of acne, but the shadow is lost where the floor is less than 1.5
+        // behind the box's lit faces, from the box's foot on (peter-panning).
+        let (acne, loose, _) = map_errors(256, Bias::Constant(1.5), Filter::Nearest);
         assert!(acne < 0.005, "{acne}");
-        assert!(loose > 0.2, "only {loose} of the shadow lost");
+        assert!(loose > 0.5, "only {loose} of the shadow lost");
         let (_, kept, _) = map_errors(256, SLOPE_SCALED, Filter::Nearest);
         assert!(kept < 0.05, "{kept}");
     }
 
     #[test]
-    fn a_low_resolution_map_gives_blocky_edges_that_a_higher_resolution_or_pcf_reduces() {
-        let (_, _, coarse) = map_errors(32, SLOPE_SCALED, Filter::Nearest);
+    fn a_low_resolution_map_gives_blocky_edges_that_a_higher_resolution_reduces_and_pcf_softens() {
+        let (_, _, coarse, steps) = map_errors_and_soft(32, SLOPE_SCALED, Filter::Nearest);
         let (_, _, fine) = map_errors(512, SLOPE_SCALED, Filter::Nearest);
-        let (_, _, filtered) = map_errors(32, SLOPE_SCALED, Filter::Pcf { radius: 1 });
-        assert!(coarse > 3.0 * fine, "32²: {coarse}, 512²: {fine}");
-        assert!(filtered < coarse, "PCF {filtered} against {coarse}");
+        // Failure and remedy: the error is the staircase along the shadow's edge, a texel wide.
+        assert!(coarse > 5.0 * fine, "32²: {coarse}, 512²: {fine}");
+        // PCF turns the steps into a ramp (fractions of f) three texels wide: softer to
+        // look at, but against the exact hard shadow its error is larger, not smaller.
+        let (_, _, filtered, ramp) = map_errors_and_soft(32, SLOPE_SCALED, Filter::Pcf { radius: 1 });
+        assert_eq!(steps, 0.0);
+        assert!(ramp > 0.01, "{ramp}");
+        assert!(filtered > coarse, "PCF {filtered} against {coarse}");
+        let (_, _, filtered_fine) = map_errors(512, SLOPE_SCALED, Filter::Pcf { radius: 1 });
+        assert!(filtered > 5.0 * filtered_fine, "{filtered} {filtered_fine}");
     }
 }

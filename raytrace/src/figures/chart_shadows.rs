@@ -21,7 +21,7 @@
 //!   `shadow_map` (nearest texel, slope-scaled bias, resolution 64 to 2048;
 //!   labelled by resolution), `shadow_map_pcf` (the same with 3 × 3
 //!   percentage-closer filtering); two failures at 1024²: `map_no_bias`
-//!   (acne) and `map_bias_0.6` (a constant bias of 0.6: peter-panning);
+//!   (acne) and `map_bias_1.5` (a constant bias of 1.5, more than the box is thick: peter-panning);
 //!   `volume_z_pass`, `volume_z_fail` (shadow volumes of the box and the
 //!   sphere, closed by caps).
 //! - **Time:** the fastest of 3 runs, on all cores, of everything a method
@@ -33,7 +33,7 @@
 //! `out/raytrace/chart_shadows.svg` and `.csv` (`method,param,error,seconds`;
 //! seconds per image) and `chart_shadows.png`: the floor lit by `f`, left
 //! to right and top to bottom: exact, shadow map 128² nearest, shadow map
-//! 128² PCF, no bias (acne), bias 0.6 (peter-panning), shadow volume z-fail.
+//! 128² PCF, no bias (acne), bias 1.5 (peter-panning), shadow volume z-fail.
 
 use crate::accel::bvh::Bvh;
 use crate::accel::{Accelerator, Stats};
@@ -64,7 +64,7 @@ pub const FIGURE: Figure = Figure {
     Eq. (5.16) against the time per image for shadow maps (z-buffer method) by resolution, with \
     and without PCF, their two bias failures, shadow volumes (shadow-polygon method) counted \
     z-pass and z-fail, and the ray tracer's shadow rays. The image: exact, map 128² nearest, \
-    map 128² PCF, no bias (acne), bias 0.6 (peter-panning), volume z-fail.",
+    map 128² PCF, no bias (acne), bias 1.5 (peter-panning), volume z-fail.",
     render,
 };
 
@@ -272,7 +272,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
             rows.push(Measurement::new(method, resolution.to_string(), error(&factors, &exact), seconds));
         }
     }
-    for (method, bias) in [("map_no_bias", Bias::Constant(0.0)), ("map_bias_0.6", Bias::Constant(0.6))] {
+    for (method, bias) in [("map_no_bias", Bias::Constant(0.0)), ("map_bias_1.5", Bias::Constant(1.5))] {
         let (factors, seconds) = timed(|| {
             let view = view_surfaces(&all, &cam, SIZE, SIZE);
             map_factors(&all, &view, 1024, bias, Filter::Nearest)
@@ -310,12 +310,12 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     };
     let measured = format!(
         "Fraction of pixels wrong: shadow map 64² {:.4}, 2048² {:.4}; PCF 64² {:.4}; no bias {:.3}; \
-         bias 0.6 {:.3}; volumes z-pass {:.4}, z-fail {:.4}; ray tracer {:.4}.",
+         bias 1.5 {:.3}; volumes z-pass {:.4}, z-fail {:.4}; ray tracer {:.4}.",
         find("shadow_map", "64"),
         find("shadow_map", "2048"),
         find("shadow_map_pcf", "64"),
         find("map_no_bias", "1024"),
-        find("map_bias_0.6", "1024"),
+        find("map_bias_1.5", "1024"),
         find("volume_z_pass", ""),
         find("volume_z_fail", ""),
         find("ray_tracer", ""),
