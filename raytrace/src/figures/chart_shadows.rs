@@ -24,7 +24,7 @@
 //!   (acne) and `map_bias_1.5` (a constant bias of 1.5, more than the box is thick: peter-panning);
 //!   `volume_z_pass`, `volume_z_fail` (shadow volumes of the box and the
 //!   sphere, closed by caps).
-//! - **Time:** the fastest of 3 runs, on all cores, of everything a method
+//! - **Time:** the fastest of 5 runs, on all cores, of everything a method
 //!   needs for the shadow factors of the image: the camera pass for the
 //!   rasterizer's methods (the visible points and the depths), then the
 //!   light's pass and the look-ups, or the volumes and their counting.
@@ -71,7 +71,7 @@ pub const FIGURE: Figure = Figure {
 /// Image width and height.
 const SIZE: u32 = 256;
 /// The point light.
-const LIGHT: Vec3 = Vec3::new(4.0, 5.0, 1.5);
+const LIGHT: Vec3 = Vec3::new(3.0, 5.0, -3.0);
 /// How far the volumes are drawn out: beyond the floor, inside the far plane.
 const VOLUME_LENGTH: f32 = 30.0;
 /// The slope-scaled bias of the working shadow maps.
@@ -138,7 +138,7 @@ pub fn camera() -> Camera {
 pub fn light_camera() -> Camera {
     Camera {
         look_from: LIGHT,
-        look_at: Vec3::new(-1.5, 0.0, 0.0),
+        look_at: Vec3::new(-1.5, 0.0, 1.5),
         vup: Vec3::Y,
         vfov: 70.0,
         aspect: 1.0,
@@ -216,11 +216,11 @@ fn error(factors: &Factors, exact: &Factors) -> f64 {
     sum / n.max(1) as f64
 }
 
-/// The fastest of 3 runs of `work`, and its last result.
+/// The fastest of 5 runs of `work`, and its last result.
 fn timed<T>(mut work: impl FnMut() -> T) -> (T, f64) {
     let mut best = f64::INFINITY;
     let mut result = None;
-    for _ in 0..3 {
+    for _ in 0..5 {
         let start = Instant::now();
         result = Some(work());
         best = best.min(start.elapsed().as_secs_f64());
