@@ -51,6 +51,11 @@
 //!   reference's own noise, σ = 0.0012, is a part). Its error is noise
 //!   rather than the regular grid's structured steps and moiré at the
 //!   horizon. Below about 0.014 it reaches any error with the fewest rays.
+//! - **Statistical** ray tracing takes 8.0 to 23.9 rays per pixel for
+//!   0.020 to 0.0103 (half-widths 0.2 to 0.025): beyond what adaptive
+//!   reaches, but behind jittered grids (3 × 3: 0.0126 with 9 rays), whose
+//!   stratified rays average an edge out faster than independent ones;
+//!   a flat pixel still pays its minimum of 8.
 //! - Time follows the rays: about 10 ms per ray per pixel for the whole
 //!   image here, the adaptive sampler's bookkeeping included, so the chart of
 //!   error against time has the same order as the one against rays.
