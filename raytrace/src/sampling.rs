@@ -393,8 +393,10 @@ mod tests {
         // A half-covered pixel: s ≈ 0.5, so 1.96·0.5/√n ≤ 0.05 at n ≈ 384.
         let half = |x: f32, _y: f32| if x.fract() < 0.5 { Vec3::ONE } else { Vec3::ZERO };
         let mut covered = 0;
+        // At least 16 rays: all 16 on one side by chance has p = 2·0.5¹⁶ (with 8 it is 0.8 %
+        // per pixel, and one pixel in these hundred stops at 8 rays: the failure below).
         for i in 0..100 {
-            let s = statistical(8, 0.05).sample_pixel(i, 0, half);
+            let s = statistical(16, 0.05).sample_pixel(i, 0, half);
             assert!((330..=450).contains(&s.rays), "{} rays", s.rays);
             covered += usize::from((s.color.x - 0.5).abs() <= 0.05);
         }

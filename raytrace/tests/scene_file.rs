@@ -283,10 +283,10 @@ fn the_accelerator_is_the_files_choice_or_the_default_and_an_unknown_name_is_an_
     );
 
     let mut unknown = spheres();
-    unknown["render"]["accelerator"] = json!("bsp");
+    unknown["render"]["accelerator"] = json!("quadtree");
     let e = error_of(&unknown);
     assert_eq!(e.field, "render");
-    assert!(e.problem.contains("unknown variant `bsp`"), "{e}");
+    assert!(e.problem.contains("unknown variant `quadtree`"), "{e}");
     assert!(e.problem.contains("bvh_sah"), "{e}");
 }
 
