@@ -6,7 +6,8 @@
 //!   of a 512 × 256 image; texture 512 × 512 (64 texels per check), and a
 //!   second run with 128 × 128 (16 per check, so that the near rows magnify).
 //! - **Methods:** point, bilinear, Crow's four corners, mip-nearest (OpenGL
-//!   λ), trilinear (OpenGL λ and pbrt's), the summed-area table, EWA, k × k
+//!   λ), trilinear (OpenGL λ and pbrt's), the summed-area table, EWA,
+//!   Catmull's subdivision ([`crate::catmull`]) down to 4, 2, 1 and ½ pixel, k × k
 //!   ordered-grid supersampling with point samples (k = 2, 3, 4, 8, 16),
 //!   3 × 3 with a trilinear lookup per sample, 32 × 32 jittered.
 //! - **Ground truth:** the box-filtered pixel integral of the analytic
@@ -37,6 +38,10 @@
 //!   texel reads, a Gaussian, not a box) 0.041, far band 0.076: the only
 //!   single-lookup filter that keeps the grazing rows. EWA's near band (0.024)
 //!   is worse than the SAT's (0.013) because its Gaussian is not the truth's box.
+//! - **Catmull's subdivision** (36 reads a piece) 0.025 with pieces up to 4
+//!   pixels, 0.011 at one pixel (100 pieces per pixel, far band 0.015), 0.0046
+//!   at half a pixel: the most accurate deterministic filter, and the slowest
+//!   (at one pixel 230 times the SAT's time, as long as 32 × 32 jittered).
 //! - **Supersampling** with point samples converges as about 1/k: 2 × 2
 //!   0.109, 3 × 3 0.071, 4 × 4 0.056, 8 × 8 0.030, 16 × 16 0.016, at k²
 //!   reads; 32 × 32 jittered (1024 reads, seconds per frame) 0.0031.
@@ -77,7 +82,8 @@ pub const FIGURE: Figure = Figure {
     for every texture-antialiasing method on the receding checkerboard (512 x 256, 512^2 \
     texture), log-log. Point sampling, bilinear and Crow's corners alias; mipmaps cut the \
     error for a few texel reads (pbrt's blurrier level less); the summed-area table and EWA \
-    keep more of the grazing rows; point supersampling converges at k^2 reads; 3 x 3 with a \
+    keep more of the grazing rows; Catmull's subdivision converges as its pieces shrink, at \
+    about four times the texel reads per halving of its limit; point supersampling converges at k^2 reads; 3 x 3 with a \
     trilinear lookup per sample is the best of Fig. 5.34's four panels.",
     render,
 };
@@ -108,11 +114,17 @@ fn timed(scene: &Checkerboard, method: Method, texture: &FilteredTexture) -> (Fr
     (frame, best)
 }
 
-/// Whether `method` reads only the nearest texel of level 0 at film points.
+/// Whether `method` sees only the nearest-texel texture of level 0, which is the analytic
+/// checkerboard at both sizes: point samples of it, or Catmull's exact averages of it over
+/// pieces of the plane (through the summed-area table).
 fn point_sampled(method: Method) -> bool {
     matches!(
         method,
-        Method::Point | Method::Crow | Method::Supersample { .. } | Method::Jittered { .. }
+        Method::Point
+            | Method::Crow
+            | Method::Catmull(_)
+            | Method::Supersample { .. }
+            | Method::Jittered { .. }
     )
 }
 
@@ -249,9 +261,22 @@ fn measured(rows: &[Measurement], sigma: f64) -> String {
         (Some(a), Some(b)) => (a.error / b.error).ln() / 8f64.ln(),
         _ => f64::NAN,
     };
+    // Catmull's subdivision from the coarsest limit to the finest.
+    let catmull: Vec<&Measurement> = rows.iter().filter(|r| r.method == "catmull").collect();
+    let catmull = match (catmull.first(), catmull.last()) {
+        (Some(a), Some(b)) => format!(
+            " Catmull's subdivision from limit {} to {} pixel: RMSE {:.4} to {:.4}, time x{:.0}.",
+            a.param,
+            b.param,
+            a.error,
+            b.error,
+            b.seconds / a.seconds
+        ),
+        _ => String::new(),
+    };
     format!(
         "Measured: RMSE {}. Point supersampling's error falls as k^-{order:.2} from k = 2 to \
-         16. The truth's own noise is {sigma:.1e}. The Pareto front, fastest first: {}.",
+         16.{catmull} The truth's own noise is {sigma:.1e}. The Pareto front, fastest first: {}.",
         errors.join(", "),
         describe_pareto_front(rows)
     )
