@@ -370,7 +370,11 @@ mod tests {
 
     /// A pixel whose left quarter is white: a small feature (true mean 0.25).
     fn quarter(x: f32, _y: f32) -> Color {
-        if x.fract() < 0.25 { Vec3::ONE } else { Vec3::ZERO }
+        if x.fract() < 0.25 {
+            Vec3::ONE
+        } else {
+            Vec3::ZERO
+        }
     }
 
     fn statistical(min_rays: u32, half_width: f32) -> Sampler {
@@ -391,7 +395,13 @@ mod tests {
     #[test]
     fn statistical_sampling_stops_when_the_confidence_interval_is_narrow_enough() {
         // A half-covered pixel: s ≈ 0.5, so 1.96·0.5/√n ≤ 0.05 at n ≈ 384.
-        let half = |x: f32, _y: f32| if x.fract() < 0.5 { Vec3::ONE } else { Vec3::ZERO };
+        let half = |x: f32, _y: f32| {
+            if x.fract() < 0.5 {
+                Vec3::ONE
+            } else {
+                Vec3::ZERO
+            }
+        };
         let mut covered = 0;
         // At least 16 rays: all 16 on one side by chance has p = 2·0.5¹⁶ (with 8 it is 0.8 %
         // per pixel, and one pixel in these hundred stops at 8 rays: the failure below).

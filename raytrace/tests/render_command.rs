@@ -73,7 +73,11 @@ fn bad_arguments_and_bad_scenes_exit_with_2_and_write_nothing() {
     let broken = dir.join("broken.json");
     std::fs::write(&broken, "{ \"image\": 3 }").unwrap();
     let runs: [Vec<&std::ffi::OsStr>; 5] = [
-        vec![SPHERES.as_ref(), "--accelerator".as_ref(), "quadtree".as_ref()],
+        vec![
+            SPHERES.as_ref(),
+            "--accelerator".as_ref(),
+            "quadtree".as_ref(),
+        ],
         vec![SPHERES.as_ref(), "--threads".as_ref(), "0".as_ref()],
         vec![SPHERES.as_ref(), "--size".as_ref(), "64by48".as_ref()],
         vec![broken.as_os_str()],

@@ -138,9 +138,7 @@ impl ShadowMap {
             })
             .collect();
         let mut depth = FrameBuffer::new(resolution, resolution, f32::INFINITY);
-        Rasterizer::default().draw(&mut depth, &vertices, &mesh.triangles, |f| {
-            Some(f.varying)
-        });
+        Rasterizer::default().draw(&mut depth, &vertices, &mesh.triangles, |f| Some(f.varying));
         ShadowMap {
             light,
             view,
@@ -163,7 +161,8 @@ impl ShadowMap {
         if clip.w <= 0.0 {
             return 1.0;
         }
-        let screen = Viewport::new(self.resolution, self.resolution).to_screen(clip.truncate() / clip.w);
+        let screen =
+            Viewport::new(self.resolution, self.resolution).to_screen(clip.truncate() / clip.w);
         let depth = -transform_point(&self.view, position).z;
         let radius = match filter {
             Filter::Nearest => 0,
@@ -271,8 +270,8 @@ impl ShadowVolume {
                 let others = &across[&(a.min(b), a.max(b))];
                 let neighbour_faces_light = others.iter().any(|&o| o != t && faces_light[o]);
                 let open = others.len() == 1;
-                let is_silhouette = !neighbour_faces_light
-                    && (!open || silhouette == Silhouette::WithBoundary);
+                let is_silhouette =
+                    !neighbour_faces_light && (!open || silhouette == Silhouette::WithBoundary);
                 if is_silhouette {
                     // The quad a, a', b', b faces away from the face's interior.
                     let (pa, pb) = (p[a as usize], p[b as usize]);
@@ -506,13 +505,18 @@ mod tests {
             ..Camera::default()
         };
         let map = ShadowMap::render(&scene, &light, resolution);
-        let (mut lit, mut shadowed, mut acne, mut loose, mut total, mut soft) = (0, 0, 0, 0, 0.0, 0);
+        let (mut lit, mut shadowed, mut acne, mut loose, mut total, mut soft) =
+            (0, 0, 0, 0, 0.0, 0);
         for point in view.pixels().iter().flatten() {
             if point.position.y > 1e-3 {
                 continue; // the floor only
             }
             let f = map.lit(point.position, point.normal, bias, filter);
-            let exact = if behind_the_box(point.position) { 0.0 } else { 1.0 };
+            let exact = if behind_the_box(point.position) {
+                0.0
+            } else {
+                1.0
+            };
             total += f64::from((f - exact).abs());
             soft += usize::from(f > 0.0 && f < 1.0);
             if exact == 1.0 {
@@ -566,7 +570,8 @@ mod tests {
         assert!(coarse > 5.0 * fine, "32²: {coarse}, 512²: {fine}");
         // PCF turns the steps into a ramp (fractions of f) three texels wide: softer to
         // look at, but against the exact hard shadow its error is larger, not smaller.
-        let (_, _, filtered, ramp) = map_errors_and_soft(32, SLOPE_SCALED, Filter::Pcf { radius: 1 });
+        let (_, _, filtered, ramp) =
+            map_errors_and_soft(32, SLOPE_SCALED, Filter::Pcf { radius: 1 });
         assert_eq!(steps, 0.0);
         assert!(ramp > 0.01, "{ramp}");
         assert!(filtered > coarse, "PCF {filtered} against {coarse}");

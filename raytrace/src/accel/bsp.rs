@@ -244,7 +244,11 @@ impl<P: Primitive> BspTree<P> {
                             // or rises: by the slope, not by s(t0), which is 0 for a ray
                             // starting in the plane (the conformance suite found it).
                             let slope = normal.dot(d);
-                            let (near, far) = if slope < 0.0 { (front, back) } else { (back, front) };
+                            let (near, far) = if slope < 0.0 {
+                                (front, back)
+                            } else {
+                                (back, front)
+                            };
                             // The crossing, moved outward by the distances' error over the slope.
                             let t_c = t0 - s0 / slope;
                             let margin = 2.0 * e0.max(e1) / slope.abs() + gamma(3) * t_c.abs();
@@ -504,7 +508,10 @@ mod tests {
         for ray in rays_at_origin(200) {
             let expected = brute.closest_hit(&ray, 0.0, 10.0, &mut Stats::default());
             assert_eq!(pure.closest_hit(&ray, 0.0, 10.0, &mut pure_stats), expected);
-            assert_eq!(fallback.closest_hit(&ray, 0.0, 10.0, &mut fallback_stats), expected);
+            assert_eq!(
+                fallback.closest_hit(&ray, 0.0, 10.0, &mut fallback_stats),
+                expected
+            );
         }
         assert_eq!(pure_stats.primitive_tests, 200 * triangles.len() as u64);
         assert!(

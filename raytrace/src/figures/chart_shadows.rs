@@ -159,7 +159,11 @@ fn triangles_of(mesh: &Mesh) -> Vec<Triangle> {
 /// Whether the shadow ray from the surface point `p` reaches the light.
 fn sees_light(bvh: &Bvh, p: Vec3, normal: Vec3) -> f32 {
     let to_light = LIGHT - p;
-    let side = if normal.dot(to_light) < 0.0 { -normal } else { normal };
+    let side = if normal.dot(to_light) < 0.0 {
+        -normal
+    } else {
+        normal
+    };
     let distance = to_light.length();
     let ray = Ray::new(p + 1e-4 * side, to_light / distance);
     let blocked = bvh.any_hit(&ray, 0.0, distance, &mut Stats::default());
@@ -169,7 +173,13 @@ fn sees_light(bvh: &Bvh, p: Vec3, normal: Vec3) -> f32 {
 /// The shadow factors of a rasterizer's method: one per pixel, `None` where no surface is seen.
 type Factors = Vec<Option<f32>>;
 
-fn map_factors(mesh: &Mesh, view: &FrameBuffer<Option<SurfacePoint>>, resolution: u32, bias: Bias, filter: Filter) -> Factors {
+fn map_factors(
+    mesh: &Mesh,
+    view: &FrameBuffer<Option<SurfacePoint>>,
+    resolution: u32,
+    bias: Bias,
+    filter: Filter,
+) -> Factors {
     let map = ShadowMap::render(mesh, &light_camera(), resolution);
     view.pixels()
         .par_iter()
@@ -177,7 +187,11 @@ fn map_factors(mesh: &Mesh, view: &FrameBuffer<Option<SurfacePoint>>, resolution
         .collect()
 }
 
-fn volume_factors(occluders: &Mesh, view: &FrameBuffer<Option<SurfacePoint>>, counting: Counting) -> Factors {
+fn volume_factors(
+    occluders: &Mesh,
+    view: &FrameBuffer<Option<SurfacePoint>>,
+    counting: Counting,
+) -> Factors {
     let volume = ShadowVolume::new(occluders, LIGHT, VOLUME_LENGTH, Silhouette::WithBoundary);
     let stencil = volume.stencil(&camera(), view, counting);
     view.pixels()
@@ -256,7 +270,12 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     let mut rows = Vec::new();
     let mut pictures = vec![picture(&view, &exact)];
     let (traced, seconds) = timed(|| traced_factors(&all));
-    rows.push(Measurement::new("ray_tracer", "", error(&traced, &exact), seconds));
+    rows.push(Measurement::new(
+        "ray_tracer",
+        "",
+        error(&traced, &exact),
+        seconds,
+    ));
     for (method, filter) in [
         ("shadow_map", Filter::Nearest),
         ("shadow_map_pcf", Filter::Pcf { radius: 1 }),
@@ -269,18 +288,34 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
             if resolution == 128 {
                 pictures.push(picture(&view, &factors));
             }
-            rows.push(Measurement::new(method, resolution.to_string(), error(&factors, &exact), seconds));
+            rows.push(Measurement::new(
+                method,
+                resolution.to_string(),
+                error(&factors, &exact),
+                seconds,
+            ));
         }
     }
-    for (method, bias) in [("map_no_bias", Bias::Constant(0.0)), ("map_bias_1.5", Bias::Constant(1.5))] {
+    for (method, bias) in [
+        ("map_no_bias", Bias::Constant(0.0)),
+        ("map_bias_1.5", Bias::Constant(1.5)),
+    ] {
         let (factors, seconds) = timed(|| {
             let view = view_surfaces(&all, &cam, SIZE, SIZE);
             map_factors(&all, &view, 1024, bias, Filter::Nearest)
         });
         pictures.push(picture(&view, &factors));
-        rows.push(Measurement::new(method, "1024", error(&factors, &exact), seconds));
+        rows.push(Measurement::new(
+            method,
+            "1024",
+            error(&factors, &exact),
+            seconds,
+        ));
     }
-    for (method, counting) in [("volume_z_pass", Counting::ZPass), ("volume_z_fail", Counting::ZFail)] {
+    for (method, counting) in [
+        ("volume_z_pass", Counting::ZPass),
+        ("volume_z_fail", Counting::ZFail),
+    ] {
         let (factors, seconds) = timed(|| {
             let view = view_surfaces(&all, &cam, SIZE, SIZE);
             volume_factors(&occluders, &view, counting)
@@ -288,7 +323,12 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         if counting == Counting::ZFail {
             pictures.push(picture(&view, &factors));
         }
-        rows.push(Measurement::new(method, "", error(&factors, &exact), seconds));
+        rows.push(Measurement::new(
+            method,
+            "",
+            error(&factors, &exact),
+            seconds,
+        ));
     }
 
     let csv = out_dir.join("chart_shadows.csv");
