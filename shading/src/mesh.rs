@@ -96,6 +96,41 @@ impl Bounds {
 }
 
 impl Mesh {
+    /// The closed box from `min` to `max`: 8 shared corners, 12 triangles facing out.
+    ///
+    /// ```
+    /// use shading::mesh::Mesh;
+    /// use glam::Vec3;
+    /// let b = Mesh::axis_box(Vec3::ZERO, Vec3::ONE);
+    /// assert_eq!((b.vertex_count(), b.triangle_count()), (8, 12));
+    /// assert!((b.signed_volume() - 1.0).abs() < 1e-6);
+    /// ```
+    pub fn axis_box(min: Vec3, max: Vec3) -> Mesh {
+        let corners = (0..8)
+            .map(|k| {
+                Vec3::select(
+                    glam::BVec3::new(k & 1 != 0, k & 2 != 0, k & 4 != 0),
+                    max,
+                    min,
+                )
+            })
+            .collect();
+        // Corner k has bit 0 for x, bit 1 for y, bit 2 for z; each face counter-clockwise from outside.
+        let faces = [
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+        ];
+        let triangles = faces
+            .iter()
+            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
+            .collect();
+        Mesh::from_triangles(corners, triangles)
+    }
+
     /// A mesh of positions and triangles only, with no normals and no `(u, v)`.
     pub fn from_triangles(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Mesh {
         Mesh {

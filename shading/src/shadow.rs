@@ -445,28 +445,10 @@ mod tests {
 
     /// The floor and a unit box standing on it, [-0.5, 0.5] × [0, 1] × [-0.5, 0.5] (closed, shared vertices).
     fn floor_and_box() -> Mesh {
-        let corners: Vec<Vec3> = (0..8)
-            .map(|k| {
-                Vec3::new(
-                    if k & 1 == 0 { -0.5 } else { 0.5 },
-                    if k & 2 == 0 { 0.0 } else { 1.0 },
-                    if k & 4 == 0 { -0.5 } else { 0.5 },
-                )
-            })
-            .collect();
-        let quads = [
-            [0, 4, 6, 2], // x = −0.5
-            [1, 3, 7, 5], // x = +0.5
-            [0, 1, 5, 4], // y = 0
-            [2, 6, 7, 3], // y = 1
-            [0, 2, 3, 1], // z = −0.5
-            [4, 5, 7, 6], // z = +0.5
-        ];
-        let triangles = quads
-            .iter()
-            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
-            .collect();
-        floor_and_plate(Mesh::from_triangles(corners, triangles))
+        floor_and_plate(Mesh::axis_box(
+            Vec3::new(-0.5, 0.0, -0.5),
+            Vec3::new(0.5, 1.0, 0.5),
+        ))
     }
 
     const SUN: Vec3 = Vec3::new(4.0, 5.0, 1.5);

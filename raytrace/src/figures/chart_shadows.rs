@@ -91,28 +91,7 @@ pub fn scene() -> (Mesh, Mesh) {
         ],
         vec![[0, 1, 2], [0, 2, 3]],
     );
-    let corners: Vec<Vec3> = (0..8)
-        .map(|k| {
-            Vec3::new(
-                if k & 1 == 0 { -0.5 } else { 0.5 },
-                if k & 2 == 0 { 0.0 } else { 1.0 },
-                if k & 4 == 0 { -0.5 } else { 0.5 },
-            )
-        })
-        .collect();
-    let quads = [
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-    ];
-    let triangles = quads
-        .iter()
-        .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
-        .collect();
-    let mut occluders = Mesh::from_triangles(corners, triangles);
+    let mut occluders = Mesh::axis_box(Vec3::new(-0.5, 0.0, -0.5), Vec3::new(0.5, 1.0, 0.5));
     let sphere = shading::sphere::icosphere(2).transform(
         Mat4::from_translation(Vec3::new(-1.2, 1.4, 1.0)) * Mat4::from_scale(Vec3::splat(0.6)),
     );
