@@ -1,7 +1,7 @@
 //! Section 5.3.5's benchmark: primary rays through a mesh, traced by every acceleration structure and by the `bvh` crate.
 //!
 //! The scene, camera and rays are those of `shared/bench/primary-rays.md`,
-//! bit for bit ([`raytrace::accel::primary_rays`]): the printed `ray_hash`
+//! bit for bit ([`raytrace::figures::primary_rays`]): the printed `ray_hash`
 //! must equal the table's, and `hits` and `tsum` must match it up to the
 //! handful of rays that graze a shared edge.
 //!
@@ -32,10 +32,10 @@
 use raytrace::Ray;
 use raytrace::accel::bvh::Bvh;
 use raytrace::accel::kdop::{Kdop3, Kdop7, Kdop13};
-use raytrace::accel::primary_rays::{
+use raytrace::accel::{Accelerator, BruteForce, PrimitiveHit, Stats};
+use raytrace::figures::primary_rays::{
     Checksums, DEFAULT_SIZE, PrimaryRays, benchmark_teapot, mesh_triangles,
 };
-use raytrace::accel::{Accelerator, BruteForce, PrimitiveHit, Stats};
 use raytrace::triangle::Triangle;
 use shading::mesh::Mesh;
 use shading::mesh::Up;

@@ -23,8 +23,8 @@
 use glam::Vec3;
 use lighting::random::SplitMix64;
 use raytrace::Ray;
-use raytrace::accel::primary_rays::{PrimaryRays, benchmark_teapot, mesh_triangles};
 use raytrace::accel::{Accelerator, AcceleratorKind, BruteForce, Primitive, Stats};
+use raytrace::figures::primary_rays::{PrimaryRays, benchmark_teapot, mesh_triangles};
 use raytrace::objects::ScenePrimitive;
 use raytrace::offset::{RAY_EPSILON, SHADOW_EPSILON};
 use raytrace::sphere::Sphere;

@@ -524,8 +524,8 @@ mod tests {
     fn a_non_convex_scene_is_cut_by_planes_of_its_own_triangles() {
         // The teapot at 4 quads per patch: a fifth of the cuts are tilted triangle planes
         // (1,134 of 5,698); its patches are locally convex, so the rest are axis fallbacks.
-        let triangles = crate::accel::primary_rays::mesh_triangles(
-            &crate::accel::primary_rays::benchmark_teapot(4),
+        let triangles = crate::figures::primary_rays::mesh_triangles(
+            &crate::figures::primary_rays::benchmark_teapot(4),
         );
         let tree = BspTree::new(&triangles);
         let normals: Vec<Vec3> = tree.normals().collect();

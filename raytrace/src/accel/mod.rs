@@ -19,7 +19,7 @@
 //! | [`bsp`] | the BSP tree with arbitrary planes: an auto-partition (each cut is the plane of one of the node's triangles), axis-aligned cuts where none separates | `bsp` |
 //! | [`kdtree`] | the BSP tree as a kd-tree: axis-aligned cuts by the surface area heuristic, front-to-back with a stack | `kdtree` |
 //! | [`octree`] | octree: cubes cut at their centres down to 8 primitives, children visited in ray order | `octree` |
-//! | [`primary_rays`] | the benchmark of `shared/bench/primary-rays.md`: its teapot, camera, rays and checksums | |
+//! | (`raytrace::figures::primary_rays`) | the benchmark of `shared/bench/primary-rays.md` (its teapot, camera, rays and checksums) is a figure scene, not a structure | |
 //!
 //! [`AcceleratorKind`] names them all (the scene files' `render.accelerator`
 //! and `render --accelerator`) and builds any of them over any primitive.
@@ -76,7 +76,6 @@ pub mod grid;
 pub mod kdop;
 pub mod kdtree;
 pub mod octree;
-pub mod primary_rays;
 
 /// What a structure counts while it traces one ray: the two costs of section 5.3.5.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -24,6 +24,9 @@ pub mod chart_antialiasing;
 pub mod accel_cost_heatmap;
 pub mod chart_accel;
 
+// The scene of `shared/bench/primary-rays.md`, bit for bit: used by Chart 5.3.2, Extra 5.3.1, the accel bench and the `primary_rays` tool.
+pub mod primary_rays;
+
 pub mod fig5_24_teapot;
 pub mod fig5_25_framework;
 

@@ -41,7 +41,7 @@ pub const DEFAULT_SIZE: u32 = 1024;
 ///   order `p, i, j`; zero-area triangles are kept.
 ///
 /// ```
-/// let teapot = raytrace::accel::primary_rays::benchmark_teapot(8);
+/// let teapot = raytrace::figures::primary_rays::benchmark_teapot(8);
 /// assert_eq!(teapot.triangle_count(), 4096);
 /// assert_eq!(teapot.positions[0], glam::Vec3::new(1.4, 0.0, 2.4)); // the rim's first control point
 /// ```
@@ -122,7 +122,7 @@ fn cross(a: DVec3, b: DVec3) -> DVec3 {
 /// The benchmark's camera and its `width × height` primary rays (one per pixel centre).
 ///
 /// ```
-/// use raytrace::accel::primary_rays::{benchmark_teapot, mesh_triangles, PrimaryRays};
+/// use raytrace::figures::primary_rays::{benchmark_teapot, mesh_triangles, PrimaryRays};
 /// use shading::mesh::Up;
 /// let rays = PrimaryRays::new(&mesh_triangles(&benchmark_teapot(8)), Up::Z, 1024, 1024).unwrap();
 /// assert_eq!(rays.eye.x, 4.8398734873796325); // primary-rays.md's table
@@ -261,7 +261,7 @@ impl PrimaryRays {
 /// The checksums of one trace: `hits` (rays that hit) and `tsum` (their `f32` t summed in `f64`, in ray order).
 ///
 /// ```
-/// use raytrace::accel::primary_rays::Checksums;
+/// use raytrace::figures::primary_rays::Checksums;
 /// let c = Checksums::of(&[1.5, f32::INFINITY, 2.0]);
 /// assert_eq!((c.hits, c.tsum), (2, 3.5));
 /// ```
