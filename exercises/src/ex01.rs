@@ -10,7 +10,7 @@
 //! (P, N, V, the material) and the lights:
 //!
 //! ```text
-//! I = Ka·Ia·C + Σ f_i·I_i·(Kd·C·(N·L_i) + Ks·(N·H_i)^n)          (5.13), (5.16)
+//! I = Ka·Ia·C + Σ f_i·I_i·(Kd·C·(N·L_i) + Ks·(N·H_i)^n)          (5.15), (5.16)
 //! ```
 //!
 //! Every point is shaded on its own, which is why it fits a rasteriser's
@@ -24,7 +24,7 @@
 //! renders here both have shadows and differ only in the recursion:
 //!
 //! - **local**: ray casting, `max_depth = 1`: the primary ray's hit, shaded
-//!   by (5.13) with shadow rays;
+//!   by (5.15) with shadow rays;
 //! - **global**: Whitted's ray tracing of `spheres.json` (`max_depth = 8`,
 //!   THRESHOLD 0.004).
 //!

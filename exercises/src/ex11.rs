@@ -39,7 +39,7 @@
 //!    `diffuse Kd/(1 − kt)` (here 0.5) instead.
 //! 3. *Transparent objects cast filtered shadows.* A POV-Ray shadow ray
 //!    passes a transparent surface with the light times `transmit`; the
-//!    chapter's shadow rays stop at any object (5.15), glass included. Left
+//!    chapter's shadow rays stop at any object (5.16), glass included. Left
 //!    alone, the glass sphere's shadow is nearly white and the floor behind
 //!    it is lit: 27.4 dB, 15.2 % of the pixels apart (the test
 //!    `without_the_shadow_twin_povray_lets_light_through_the_glass`

@@ -28,20 +28,22 @@
 //!
 //! **The derivation, step by step.**
 //!
-//! 1. *Energy balance of patch i.* The power leaving it is what it emits plus
-//!    the fraction ρ_i it reflects of the power arriving. Patch j sends out
-//!    B_j A_j, of which the fraction F_ji reaches patch i:
-//!    `B_i A_i = E_i A_i + ρ_i Σ_j B_j F_ji A_j`.
-//! 2. *Reciprocity.* In the definition of F the integrand is symmetric in i
-//!    and j; only the factor 1/A_i in front differs, so
-//!    `A_i F_ij = A_j F_ji`. (See `radiosity/tests/form_factors.rs`.)
-//! 3. *Divide by A_i.* Replacing F_ji A_j by F_ij A_i and dividing by A_i:
-//!    `B_i = E_i + ρ_i Σ_j F_ij B_j`: the radiosity of a patch is its own
-//!    emission plus the reflected part of what it *gathers* from every other
-//!    patch, weighted by its own row of form factors. (F_ii = 0 for a flat
-//!    patch, which cannot see itself.)
-//! 4. *One linear equation per patch.* Move the unknowns to the left:
-//!    `B_i − ρ_i Σ_j F_ij B_j = E_i`, that is, for n patches,
+//! 1. *Energy balance of patch i* (5.19). The light leaving a unit of its
+//!    area is what it emits plus the fraction ρ_i it reflects of the light
+//!    H_i arriving on a unit of its area: `B_i = E_i + ρ_i H_i`.
+//! 2. *What arrives* (5.20). Patch j sends out B_j A_j, of which the
+//!    fraction F_ji reaches patch i; per unit of patch i's area:
+//!    `H_i = Σ_{j≠i} F_ji B_j A_j / A_i`.
+//! 3. *Reciprocity* (5.21). In the definition of F the integrand is
+//!    symmetric in i and j; only the factor 1/A_i in front differs, so
+//!    `A_i F_ij = A_j F_ji` (see `radiosity/tests/form_factors.rs`), and
+//!    (5.20) becomes (5.21), `H_i = Σ_j F_ij B_j`: what patch i *gathers*
+//!    through its own row of form factors. (F_ii = 0 for a flat patch, which cannot see
+//!    itself.)
+//! 4. *Substitute* (5.22). Putting (5.21) into (5.19):
+//!    `B_i = E_i + ρ_i Σ_j F_ij B_j`, one linear equation per patch. Move the
+//!    unknowns to the left, `B_i − ρ_i Σ_j F_ij B_j = E_i`, that is, for n
+//!    patches,
 //!
 //!    ```text
 //!    | 1 − ρ_1 F_11    −ρ_1 F_12   …    −ρ_1 F_1n | | B_1 |   | E_1 |

@@ -1,4 +1,4 @@
-//! Fig. 5.1: a sphere lit by ambient light only, Eq. (5.2).
+//! Fig. 5.1: a sphere lit by ambient light only, Eqs. (5.1)-(5.2).
 //!
 //! Every point reflects `K_a·I_a` whatever its normal, so the sphere is a flat
 //! disk: ambient light alone gives no sense of shape. Three spheres, with

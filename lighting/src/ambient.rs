@@ -1,14 +1,15 @@
 //! Ambient light: Eqs. (5.1)-(5.2).
 //!
-//! The simplest model gives every point of an object the same intensity
-//! (5.1); the ambient model makes that intensity the ambient light `I_a`,
-//! scattered by all the surfaces of the scene, reflected with the coefficient
-//! `K_a` (5.2). Every point reflects the same amount whatever its orientation,
+//! The ambient model gives every point of an object the same reflected
+//! intensity `I_env = K_a·I_a` (5.1): `I_a` is the ambient light, scattered
+//! by all the surfaces of the scene, and `K_a` the surface's ambient
+//! reflectance. Written per colour channel it is (5.2), `R = K_aR·R_a`, and
+//! likewise for G and B. Every point reflects the same amount whatever its orientation,
 //! so a sphere lit this way is a flat disk (Fig. 5.1, `fig5_01_ambient`).
 
 use crate::Color;
 
-/// The ambient term `I = K_a·I_a`, Eq. (5.2).
+/// The ambient term `I_env = K_a·I_a`, Eq. (5.1), per channel as in Eq. (5.2).
 ///
 /// - `k_a`: the ambient reflection coefficient per channel (the material's
 ///   scalar Ka times its colour C);

@@ -126,7 +126,7 @@ impl Brdf for Lambertian {
 /// `r` the mirror reflection of `l` (pointing away from the surface; glam's
 /// `(-l).reflect(n)` is the same vector), exponent `n` = `shininess`.
 ///
-/// Which reading of equation (5.9) this is, and why: the chapter writes the
+/// Which reading of equation (5.12) this is, and why: the chapter writes the
 /// reflected intensity as `I_l·(k_d (n·l) + k_s (r·v)^n)`. Read literally as a
 /// BRDF, the specular term would be `k_s (r·v)^n / (π (n·l))`, which is not
 /// even reciprocal (swap `l` and `v` and the `1/(n·l)` changes) and blows up

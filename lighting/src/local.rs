@@ -20,11 +20,11 @@ use glam::Vec3;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 // ANCHOR: lighting_model
 pub enum LightingModel {
-    /// Ambient only, Eq. (5.2): a flat silhouette (Fig. 5.1).
+    /// Ambient only, Eqs. (5.1)-(5.2): a flat silhouette (Fig. 5.1).
     Ambient,
     /// Ambient plus Lambert's diffuse term, Eq. (5.6) (Fig. 5.4).
     Lambert,
-    /// Ambient, diffuse and Phong's highlight `(R·V)^n`, Eq. (5.9) (Fig. 5.9).
+    /// Ambient, diffuse and Phong's highlight `(R·V)^n`, Eq. (5.7) with R from (5.10) (Fig. 5.9).
     Phong,
     /// Ambient, diffuse and Blinn's highlight `(N·H)^n` with unit H, Eq. (5.11).
     BlinnPhong,
@@ -42,7 +42,7 @@ pub struct ShadingPoint {
     pub to_viewer: Vec3,
 }
 
-/// The local model of Eq. (5.13): ambient plus every light's diffuse and specular terms.
+/// The local model of Eqs. (5.12)-(5.13): ambient plus every light's diffuse and specular terms.
 ///
 /// - `model`: which terms;
 /// - `material`: Ka, Kd, Ks, n (`k_r`, `k_t`, `eta` are not used here);
@@ -74,7 +74,7 @@ pub fn local_illumination(
     local_illumination_shadowed(model, material, color, ambient_light, lights, at, |_| 1.0)
 }
 
-/// The shadowed local model of Eq. (5.16): light `i`'s terms are weighted by `f_i(P)`.
+/// The shadowed local model of Eq. (5.15), with `f_i(P)` of Eq. (5.16): light `i`'s terms are weighted by `f_i(P)`.
 ///
 /// Same arguments as [`local_illumination`], plus `visibility`, which gets
 /// what P sees of each light (its direction and distance, for a shadow ray)

@@ -7,10 +7,10 @@ use crate::Color;
 /// | chapter | field | meaning | used in |
 /// |---|---|---|---|
 /// | C | `color` | the surface's colour (a texture may replace it) | (5.2), (5.6) |
-/// | Ka | `k_a` | ambient reflection coefficient | (5.2) |
-/// | Kd | `k_d` | diffuse reflection coefficient | (5.6) |
-/// | Ks | `k_s` | specular (highlight) coefficient | (5.9) |
-/// | n | `shininess` | the highlight's exponent | (5.9), (5.11) |
+/// | Ka | `k_a` | ambient reflection coefficient | (5.1)-(5.2) |
+/// | Kd | `k_d` | diffuse reflection coefficient | (5.3), (5.6) |
+/// | Ks | `k_s` | specular (highlight) coefficient | (5.7), (5.11) |
+/// | n | `shininess` | the highlight's exponent | (5.7), (5.11) |
 /// | ks | `k_r` | weight of the reflected ray (named `k_r` so it is not confused with Ks) | (5.14) |
 /// | kt | `k_t` | weight of the transmitted ray | (5.14) |
 /// | η | `eta` | index of refraction of the solid | Snell's law |

@@ -1,16 +1,17 @@
 //! Phong's specular highlight and Blinn's half-vector form: Eqs. (5.7)-(5.11).
 //!
 //! A shiny surface reflects most light near the mirror direction `R` of the
-//! light. Phong modelled the highlight as `cos^n φ`, where `φ` is the angle
-//! between `R` and the direction `V` to the viewer (5.7)-(5.9): with unit
-//! vectors `cos φ = R·V`, and `R = 2(N·L)N − L` (5.10). A larger `n` gives a
+//! light. Phong modelled the highlight as `cos^n θ`, where `θ` is the angle
+//! between `R` and the direction `V` to the viewer (5.7): with unit
+//! vectors `cos θ = R·V`, and `L + R = 2S` (5.8) with `S = (N·L)N` (5.9)
+//! gives `R = 2(N·L)N − L` (5.10). A larger `n` gives a
 //! smaller, sharper highlight.
 //!
 //! Blinn replaced `R·V` by `N·H`, where `H` is the *half vector* between `L`
-//! and `V` (5.11): it is cheaper with a directional light and a distant
+//! and `V`, so that `cos θ` becomes `cos γ = N·H` (5.11): it is cheaper with a directional light and a distant
 //! viewer (`H` is then the same at every point) and better behaved at grazing
 //! angles. The chapter writes `H = (L + V)/2`. That vector is *not* unit
-//! length (its length is `cos(θ/2)`, with θ the angle between L and V), so
+//! length (its length is `cos(ψ/2)`, with ψ the angle between L and V), so
 //! `N·H` never reaches 1 and the highlight fades as the light moves away from
 //! the viewer. [`half_vector`] normalises it: `H = (L + V)/|L + V|`.
 //! [`chapter_half_vector`] keeps the chapter's form so a test can show what

@@ -14,7 +14,7 @@ use crate::Color;
 
 /// Whitted's combination `I = I_local + k_r·I_reflected + k_t·I_transmitted`, Eq. (5.14).
 ///
-/// - `local`: the local model's colour at the point (Eq. 5.16, with shadows);
+/// - `local`: the local model's colour at the point (Eq. 5.15, with shadows);
 /// - `k_r`: the weight of the reflected ray (the chapter's ks, `Material::k_r`);
 /// - `reflected`: the colour traced along the mirror direction;
 /// - `k_t`: the weight of the transmitted ray (`Material::k_t`);

@@ -1,10 +1,11 @@
-//! Patches: the small planar pieces a radiosity scene is cut into (Eq. 5.19).
+//! Patches: the small planar pieces a radiosity scene is cut into (Eqs. 5.19-5.22).
 //!
 //! Radiosity assumes every surface is a perfect diffuse reflector and cuts it
 //! into patches small enough that the light leaving each one, its radiosity
 //! `B_i`, can be taken as constant over it. A patch has its own reflectance
-//! `ρ_i` and emission `E_i`, and the system (5.19) says
-//! `B_i = E_i + ρ_i Σ_j F_ij B_j`.
+//! `ρ_i` and emission `E_i`: `B_i = E_i + ρ_i H_i` (5.19), where the light
+//! it gathers is `H_i = Σ_j F_ij B_j` (5.21), so
+//! `B_i = E_i + ρ_i Σ_j F_ij B_j` (5.22).
 //!
 //! Geometry is `f64` here: the form factors and the solvers are checked
 //! against closed forms to 10⁻⁶ and better, which `f32` cannot carry.

@@ -1,7 +1,7 @@
 //! Jacobi and Gauss-Seidel: solving (I − P F) B = E (Eq. 5.23) by sweeps, one sweep at a time.
 //!
 //! Both start from B = E (the light before any bounce) and sweep over the
-//! patches, each time replacing B_i by the right-hand side of (5.19):
+//! patches, each time replacing B_i by the right-hand side of (5.22):
 //!
 //! ```text
 //! Jacobi:        B_i ← E_i + ρ_i Σ_j F_ij B_j(old)              (all i from the old sweep)

@@ -1,15 +1,18 @@
 //! The radiosity system (Eqs. 5.19-5.23) and its direct solution.
 //!
 //! Each patch i sends out what it emits plus what it reflects of the light
-//! arriving from every other patch j (5.19), the light arriving being the
-//! patch's *gathered* radiosity H_i of (5.21):
+//! arriving from every other patch j, `B_i = E_i + ρ_i H_i` (5.19), the light
+//! arriving being H_i, written with the form factors F_ji from the other
+//! patches (5.20) and, by reciprocity, with the patch's own row F_ij (5.21):
 //!
 //! ```text
-//! B_i = E_i + ρ_i H_i,     H_i = Σ_j F_ij B_j
+//! B_i = E_i + ρ_i H_i                          (5.19)
+//! H_i = Σ_{j≠i} F_ji B_j A_j / A_i              (5.20)
+//! H_i = Σ_j F_ij B_j                            (5.21)
 //! ```
 //!
 //! Moving the unknowns to the left gives one linear equation per patch,
-//! `B_i − ρ_i Σ_j F_ij B_j = E_i` (5.22), and all of them together the
+//! `B_i = E_i + ρ_i Σ_j F_ij B_j` (5.22), that is `B_i − ρ_i Σ_j F_ij B_j = E_i`, and all of them together the
 //! matrix form (5.23):
 //!
 //! ```text

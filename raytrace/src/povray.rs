@@ -37,7 +37,7 @@
 //!   there.) The highlight and the reflection are not scaled by POV-Ray.
 //! - **Transparent objects cast filtered shadows.** POV-Ray lets a shadow
 //!   ray through a transparent surface with the light multiplied by
-//!   `transmit`; the chapter's shadow rays stop at any object (5.15). The
+//!   `transmit`; the chapter's shadow rays stop at any object (5.16). The
 //!   export gives a transparent object `no_shadow` and adds a copy of it,
 //!   opaque and `no_image no_reflection`, that only casts the shadow (POV-Ray
 //!   hides a `no_image` object from primary and refracted rays and a

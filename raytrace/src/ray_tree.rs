@@ -28,7 +28,7 @@ pub enum RayKind {
     /// The mirror ray traced in place of the transmitted ray on total
     /// internal reflection, with weight 1 (and no ks reflection beside it).
     TotalInternalReflection,
-    /// From the hit point towards a light: it decides `f_i` (5.15).
+    /// From the hit point towards a light: it decides `f_i` of (5.15)-(5.16).
     Shadow,
 }
 

@@ -161,7 +161,7 @@ pub struct StageReport {
     pub seconds: f64,
 }
 
-/// One of the chapter's frame-rate thresholds (5.6) and what the user feels there.
+/// One of the chapter's frame-rate thresholds (section 5.6) and what the user feels there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Threshold {
     /// Frames per second.

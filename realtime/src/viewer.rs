@@ -1,4 +1,4 @@
-//! The viewer: a window to move in (5.6), and the same frames rendered headless.
+//! The viewer: a window to move in (section 5.6), and the same frames rendered headless.
 //!
 //! The chapter's 6 and 15 frames per second are thresholds of *feeling*
 //! interactive, which only a window can show. `examples/viewer.rs` opens one

@@ -12,7 +12,7 @@
 //!   256 × 256 pixels, so that the sphere covers about 64% of the image;
 //!   one white directional light from the upper left front, white ambient
 //!   light, and a white material `K_a = 0.1, K_d = 0.6, K_s = 0.4, n = 30`
-//!   with Phong's lighting model (5.9), so there is a highlight to lose.
+//!   with Phong's lighting model (5.7), (5.12), so there is a highlight to lose.
 //! - **Exact image:** at each pixel centre `(i + 0.5, j + 0.5)` the ray
 //!   `Camera::direction_through` from the eye meets the true sphere, and
 //!   the same `Scene::illuminate` lights the hit point with its true

@@ -1,6 +1,6 @@
 //! Phong shading (Fig. 5.16): normals interpolated, the lighting model per pixel.
 //!
-//! Not to be confused with Phong's *lighting* model (5.9): Phong shading
+//! Not to be confused with Phong's *lighting* model (5.7), (5.13): Phong shading
 //! interpolates the vertex normals (and the surface positions) across each
 //! triangle, renormalises the normal at every pixel, and evaluates the
 //! lighting model there. The normal varies smoothly, so there are no facets

@@ -65,7 +65,7 @@ pub struct Scene<'a> {
 }
 
 impl Scene<'_> {
-    /// The lighting model at `position` with unit `normal`, seen from `eye` (Eq. 5.13).
+    /// The lighting model at `position` with unit `normal`, seen from `eye` (Eqs. 5.12-5.13).
     ///
     /// A zero normal (a degenerate triangle or vertex) gets the ambient term only.
     pub fn illuminate(&self, position: Vec3, normal: Vec3, eye: Vec3) -> Color {

@@ -1,4 +1,4 @@
-//! Fig. 5.1: a sphere lit by ambient light only, Eq. (5.2).
+//! Fig. 5.1: a sphere lit by ambient light only, Eqs. (5.1)-(5.2).
 //!
 //! Every point reflects `K_a·I_a` whatever its normal, so the sphere is a flat
 //! disk: ambient light alone gives no sense of shape. Three spheres, with
@@ -20,7 +20,7 @@ pub const FIGURE: Figure = Figure {
     section: "lighting",
     name: "fig5_01_ambient",
     label: "Fig. 5.1",
-    caption: "Ambient light only (Eq. 5.2) with Ka = 0.2, 0.5, 1.0: \
+    caption: "Ambient light only (Eqs. 5.1-5.2) with Ka = 0.2, 0.5, 1.0: \
     every point reflects Ka·Ia, so the sphere is a flat disk with no shape.",
     render,
 };

@@ -3,7 +3,7 @@
 //! Newell's teapot, tessellated coarsely ([`N`] × [`N`] quads per Bezier
 //! patch, 2,304 triangles), lit by one directional light from the upper left
 //! front and an ambient light, and drawn with [`ShadingMode::Flat`]: the
-//! lighting model (Phong's, Eq. 5.9) is evaluated once per triangle, at its
+//! lighting model (Phong's, Eqs. 5.7 and 5.12) is evaluated once per triangle, at its
 //! centroid with its face normal, and the whole triangle gets that colour.
 //!
 //! What to look for: every facet shows, and the intensity *jumps* at each

@@ -2,7 +2,7 @@
 //!
 //! Each module holds one figure's scene and rendering; its example
 //! (`cargo run --release -p texture --example <name>`) and the gallery both
-//! call it through [`ALL`]. The ray-traced figures (5.26-5.28) go through
+//! call it through [`ALL`]. The ray-traced figures (Figs. 5.26-5.28) go through
 //! [`ray_traced`]; Figs. 5.27 and 5.28 (and exercise 13) share the sphere of
 //! [`fig5_27_bump_spheres::SphereStudio`].
 
