@@ -64,6 +64,12 @@ pub const SECTIONS: &[Section] = &[
         figures: npr::figures::ALL,
         tools: npr::figures::TOOLS,
     },
+    Section {
+        krate: "exercises",
+        title: "Exercises",
+        figures: crate::figures::ALL,
+        tools: crate::figures::TOOLS,
+    },
 ];
 
 /// Every figure of every section, in chapter order.

@@ -13,6 +13,7 @@
 //! cargo run --release -p exercises --bin gallery
 //! ```
 
+pub mod figures;
 pub mod gallery;
 
 pub mod ex01;

@@ -208,7 +208,10 @@ fn the_citation_reader_finds_single_numbers_ranges_and_lists_and_skips_sections(
     assert_eq!(cited_equations("Eq. (5.10)"), vec![10]);
     assert_eq!(cited_equations("Eqs. (5.3)-(5.6)"), vec![3, 4, 5, 6]);
     assert_eq!(cited_equations("(5.19-5.22)"), vec![19, 20, 21, 22]);
-    assert_eq!(cited_equations("(Eqs. 5.1, 5.3, 5.7 and 5.12)"), vec![1, 3, 7, 12]);
+    assert_eq!(
+        cited_equations("(Eqs. 5.1, 5.3, 5.7 and 5.12)"),
+        vec![1, 3, 7, 12]
+    );
     assert_eq!(cited_equations("(Eqs. 5.15-5.16)"), vec![15, 16]);
     assert!(cited_equations("Fig. 5.9, section 5.1.2, Chart 5.5.2, (5.1.5 BRDFs)").is_empty());
     assert!(cited_equations("format(5.0x)").is_empty());
@@ -255,8 +258,15 @@ fn every_cited_equation_exists_in_the_chapter() {
             }
         }
     }
-    assert!(count > 200, "only {count} citations found: is the reader broken?");
-    assert!(bad.is_empty(), "equations the chapter does not have:\n{}", bad.join("\n"));
+    assert!(
+        count > 200,
+        "only {count} citations found: is the reader broken?"
+    );
+    assert!(
+        bad.is_empty(),
+        "equations the chapter does not have:\n{}",
+        bad.join("\n")
+    );
 }
 
 #[test]
@@ -293,6 +303,13 @@ fn a_formula_written_out_cites_the_number_the_chapter_gives_it() {
             }
         }
     }
-    assert!(checked > 20, "only {checked} formulas checked: is the reader broken?");
-    assert!(bad.is_empty(), "formulas cited with the wrong number:\n{}", bad.join("\n"));
+    assert!(
+        checked > 20,
+        "only {checked} formulas checked: is the reader broken?"
+    );
+    assert!(
+        bad.is_empty(),
+        "formulas cited with the wrong number:\n{}",
+        bad.join("\n")
+    );
 }

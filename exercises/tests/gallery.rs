@@ -117,8 +117,13 @@ fn the_lighting_and_shading_figures_render_to_pngs_that_are_not_blank() {
         std::fs::create_dir_all(&section_dir).unwrap();
         let output = (f.render)(&section_dir).unwrap_or_else(|e| panic!("{} failed: {e}", f.name));
         assert!(!output.files.is_empty(), "{} wrote nothing", f.name);
-        for file in output.files {
-            let img = image::open(&file).unwrap().to_rgb8();
+        // The diagrams' SVGs are checked by `tests/diagrams.rs`; here the renders.
+        for file in output
+            .files
+            .iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "png"))
+        {
+            let img = image::open(file).unwrap().to_rgb8();
             let max = img
                 .pixels()
                 .map(|p| p.0.iter().copied().max().unwrap())

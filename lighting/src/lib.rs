@@ -53,6 +53,7 @@ pub mod brdf;
 pub mod fast_sqrt;
 
 pub mod chart;
+pub mod diagram;
 pub mod figure;
 pub mod figures;
 pub mod output;

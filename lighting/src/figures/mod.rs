@@ -7,8 +7,15 @@
 use crate::figure::Figure;
 
 pub mod fig5_01_ambient;
+pub mod fig5_02_diffuse_scattering;
+pub mod fig5_03_lambert_vectors;
 pub mod fig5_04_lambert;
+pub mod fig5_05_highlight;
+pub mod fig5_06_specular_vectors;
+pub mod fig5_07_mirror_direction;
+pub mod fig5_08_half_vector;
 pub mod fig5_09_phong;
+pub mod fig5_10_reflection_transmission;
 pub mod phong_terms;
 pub mod phong_vs_blinn;
 
@@ -17,10 +24,17 @@ pub mod chart_sqrt;
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_01_ambient::FIGURE,
+    fig5_02_diffuse_scattering::FIGURE,
+    fig5_03_lambert_vectors::FIGURE,
     fig5_04_lambert::FIGURE,
+    fig5_05_highlight::FIGURE,
+    fig5_06_specular_vectors::FIGURE,
+    fig5_07_mirror_direction::FIGURE,
+    fig5_08_half_vector::FIGURE,
     fig5_09_phong::FIGURE,
     phong_terms::FIGURE,
     phong_vs_blinn::FIGURE,
+    fig5_10_reflection_transmission::FIGURE,
     chart_sqrt::FIGURE,
 ];
 

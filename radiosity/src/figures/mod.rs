@@ -13,6 +13,7 @@
 use lighting::figure::Figure;
 
 pub mod fig5_36_cornell_box;
+pub mod fig5_37_form_factor_geometry;
 
 pub mod chart_form_factors;
 pub mod empty_cube;
@@ -26,6 +27,7 @@ pub mod cornell_with_tracer;
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_36_cornell_box::FIGURE,
+    fig5_37_form_factor_geometry::FIGURE,
     chart_form_factors::FIGURE,
     empty_cube::FIGURE,
     chart_solvers::FIGURE,

@@ -14,10 +14,14 @@ use std::path::{Path, PathBuf};
 
 pub mod fig5_17_glass_and_mirror;
 pub mod fig5_18_ray_casting;
+pub mod fig5_19_ray_spawning;
+pub mod fig5_20_ray_tree;
 pub mod fig5_21_shadows;
 pub mod fig5_22_supersampling;
 
 pub mod chart_antialiasing;
+
+pub mod fig5_23_bounding_volumes;
 
 pub mod accel_cost_heatmap;
 pub mod chart_accel;
@@ -31,9 +35,12 @@ pub mod chart_scene_scale;
 pub const ALL: &[Figure] = &[
     fig5_17_glass_and_mirror::FIGURE,
     fig5_18_ray_casting::FIGURE,
+    fig5_19_ray_spawning::FIGURE,
+    fig5_20_ray_tree::FIGURE,
     fig5_21_shadows::FIGURE,
     fig5_22_supersampling::FIGURE,
     chart_antialiasing::FIGURE,
+    fig5_23_bounding_volumes::FIGURE,
     chart_accel::FIGURE,
     accel_cost_heatmap::FIGURE,
     fig5_24_teapot::FIGURE,

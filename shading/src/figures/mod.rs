@@ -8,7 +8,9 @@
 use lighting::figure::Figure;
 
 pub mod fig5_12_flat;
+pub mod fig5_13_gouraud_diagram;
 pub mod fig5_14_gouraud;
+pub mod fig5_15_normal_interpolation;
 pub mod fig5_16_phong;
 pub mod table5_1_shading_lighting;
 
@@ -17,7 +19,9 @@ pub mod chart_shading;
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_12_flat::FIGURE,
+    fig5_13_gouraud_diagram::FIGURE,
     fig5_14_gouraud::FIGURE,
+    fig5_15_normal_interpolation::FIGURE,
     fig5_16_phong::FIGURE,
     table5_1_shading_lighting::FIGURE,
     chart_shading::FIGURE,
