@@ -21,6 +21,10 @@ pub mod phong_vs_blinn;
 
 pub mod chart_sqrt;
 
+pub mod chart_brdf;
+pub mod fig5_11_brdf_representations;
+pub mod ward_anisotropic;
+
 /// Every figure of the section, in chapter order.
 pub const ALL: &[Figure] = &[
     fig5_01_ambient::FIGURE,
@@ -36,6 +40,9 @@ pub const ALL: &[Figure] = &[
     phong_vs_blinn::FIGURE,
     fig5_10_reflection_transmission::FIGURE,
     chart_sqrt::FIGURE,
+    ward_anisotropic::FIGURE,
+    fig5_11_brdf_representations::FIGURE,
+    chart_brdf::FIGURE,
 ];
 
 /// The crate's examples that are tools rather than figures (none in this section).
