@@ -129,7 +129,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
         let s = (y - p.y) / (q.y - p.y);
         (0.0..=1.0)
             .contains(&s)
-            .then(|| (p.x + s * (q.x - p.x), ip + s * (iq - ip)))
+            .then_some((p.x + s * (q.x - p.x), ip + s * (iq - ip)))
     };
     // The two crossings of a scan line, left then right.
     let span = |y: f32| {
