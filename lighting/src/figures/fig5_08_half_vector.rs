@@ -52,7 +52,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
     d.surface(-1.1, 1.1, 0.0);
     // The virtual mirror: perpendicular to H through the point.
     let m = Vec2::new(h.y, -h.x);
-    d.line(-0.9 * m, 0.9 * m, colour::HALF, 1.5, true);
+    d.line(-0.55 * m, 0.9 * m, colour::HALF, 1.5, true);
     d.arrow(Vec2::ZERO, xy(normal), colour::NORMAL, "N");
     d.arrow(Vec2::ZERO, xy(to_light), colour::LIGHT, "L");
     d.arrow(Vec2::ZERO, xy(to_viewer), colour::VIEWER, "V");

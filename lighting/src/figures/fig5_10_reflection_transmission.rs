@@ -115,7 +115,7 @@ pub fn render(out_dir: &Path) -> Result<FigureOutput, Box<dyn Error>> {
             measured_theta1.to_degrees(),
             theta2.to_degrees()
         ),
-        14.0,
+        12.5,
         Anchor::Middle,
         colour::SURFACE,
     );
