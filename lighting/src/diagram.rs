@@ -106,16 +106,7 @@ impl Diagram {
     /// A straight line, solid or dashed.
     pub fn line(&mut self, a: Vec2, b: Vec2, stroke: &str, width: f32, dashed: bool) {
         let (a, b) = (self.to_px(a), self.to_px(b));
-        let dash = if dashed {
-            " stroke-dasharray=\"6 4\""
-        } else {
-            ""
-        };
-        let _ = writeln!(
-            self.body,
-            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{stroke}\" stroke-width=\"{width}\"{dash}/>",
-            a.x, a.y, b.x, b.y
-        );
+        self.body_line_px(a, b, stroke, width, dashed);
     }
 
     /// An arrow from `from` to `to` with a filled head, and `label` just past its tip.
