@@ -23,6 +23,7 @@
 //! cargo run -p exercises --bin check
 //! ```
 
+pub mod figures;
 pub mod gallery;
 pub mod starter;
 

@@ -64,6 +64,7 @@ pub mod sh_lobe;
 pub mod ward;
 
 pub mod chart;
+pub mod diagram;
 pub mod figure;
 pub mod figures;
 pub mod output;

@@ -4,7 +4,7 @@
 //! (`cargo run --release -p texture --example <name>`) and the gallery both
 //! call it through [`ALL`]. Fig. 5.26 comes twice: the chapter's scene of
 //! eight polygons with image textures ([`fig5_26_brick_wall`]) and its grass and sky made
-//! procedurally ([`fig5_26_grass_and_sky`]). The ray-traced figures (5.26-5.28) go through
+//! procedurally ([`fig5_26_grass_and_sky`]). The ray-traced figures (Figs. 5.26-5.28) go through
 //! [`ray_traced`]; Figs. 5.27 and 5.28 (and exercise 13) share the sphere of
 //! [`fig5_27_bump_spheres::SphereStudio`].
 
@@ -23,6 +23,8 @@ pub mod fig5_26_grass_and_sky;
 pub mod fig5_27_bump_spheres;
 pub mod fig5_28_granite;
 pub mod fig5_30_texture_aliasing;
+pub mod fig5_32_mipmap_levels;
+pub mod fig5_33_mipmap_lookup;
 pub mod fig5_34_antialiasing;
 
 pub mod chart_texture_filtering;
@@ -36,6 +38,8 @@ pub const ALL: &[Figure] = &[
     fig5_27_bump_spheres::FIGURE,
     fig5_28_granite::FIGURE,
     fig5_30_texture_aliasing::FIGURE,
+    fig5_32_mipmap_levels::FIGURE,
+    fig5_33_mipmap_lookup::FIGURE,
     fig5_34_antialiasing::FIGURE,
     chart_texture_filtering::FIGURE,
     fig5_35_opengl_quad::FIGURE,
