@@ -29,6 +29,7 @@ fn scene(kind: AcceleratorKind) -> Scene {
     let text = std::fs::read_to_string(&path).expect("the bundled scene");
     let config = SceneConfig {
         accelerator: Some(kind),
+        ..SceneConfig::default()
     };
     SceneFile::parse(&text, "sphereflake.json")
         .and_then(|file| file.build("sphereflake.json", path.parent().unwrap(), &config))

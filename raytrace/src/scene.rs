@@ -429,11 +429,71 @@ fn strip_documentation(value: &mut Value, keys_are_names: bool) {
     }
 }
 
-/// The knobs of reading a scene that override the file (`render --accelerator`).
+/// The knobs of reading a scene that override the file (`render --accelerator`, `render --limit-…`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SceneConfig {
     /// The acceleration structure, in place of the file's `render.accelerator` (`None`: the file's, or the default).
     pub accelerator: Option<AcceleratorKind>,
+    /// The largest scene [`SceneFile::build`] accepts ([`Limits::default`] unless raised).
+    pub limits: Limits,
+}
+
+/// The largest scene a file may ask for: a value above a limit is refused
+/// before anything is allocated for it, with a message saying how to raise it.
+///
+/// Each limit guards against a typo or a hostile file that would exhaust the
+/// memory or the stack instead of giving an error: an image of 200,000 ×
+/// 200,000 pixels would need 480 GB for its linear pixels alone. The
+/// defaults are well above every scene of the workspace; the `render`
+/// command raises them with `--limit-pixels`, `--limit-depth`,
+/// `--limit-light-samples` and `--limit-triangles`.
+///
+/// ```
+/// use raytrace::scene::{Limits, Scene, SceneConfig, SceneFile};
+/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json")).unwrap();
+/// let mut file = SceneFile::parse(&text, "spheres.json").unwrap();
+/// file.image.width = 200_000;
+/// file.image.height = 200_000;
+/// let e = file.build("spheres.json", ".".as_ref(), &SceneConfig::default()).unwrap_err();
+/// assert_eq!(e.field, "image");
+/// assert!(e.problem.contains("--limit-pixels"), "{e}");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// The most pixels, `width × height` ([`Limits::PIXELS`] by default).
+    pub pixels: u64,
+    /// The largest `render.max_depth` ([`Limits::DEPTH`] by default).
+    pub depth: u32,
+    /// The most point lights one area light may be cut into, `samples_u × samples_v` ([`Limits::LIGHT_SAMPLES`]).
+    pub light_samples: u32,
+    /// The most triangles of all meshes and patches together ([`Limits::TRIANGLES`] by default).
+    pub triangles: usize,
+}
+
+impl Limits {
+    /// 4096 × 4096 pixels: 201 MB of linear pixels (12 bytes each), about 16 times a 1080p frame.
+    pub const PIXELS: u64 = 4096 * 4096;
+    /// MAXDEPTH at most 64: a ray tree of 64 levels is far past what any weight
+    /// threshold leaves visible, and the recursion (one stack frame a level) stays
+    /// small on every thread's stack.
+    pub const DEPTH: u32 = 64;
+    /// 64 × 64 point lights per area light: every shadow ray costs a trace per pixel.
+    pub const LIGHT_SAMPLES: u32 = 64 * 64;
+    /// 4,000,000 triangles: a 1,000,000-triangle mesh renders at 640 × 480 in
+    /// well under 1 GiB (measured in `docs/src/reliability.md`), so this stays
+    /// below a few GiB.
+    pub const TRIANGLES: usize = 4_000_000;
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            pixels: Limits::PIXELS,
+            depth: Limits::DEPTH,
+            light_samples: Limits::LIGHT_SAMPLES,
+            triangles: Limits::TRIANGLES,
+        }
+    }
 }
 
 /// A scene ready to render: the image size, the camera, the sampler and the tracer.
@@ -566,6 +626,23 @@ impl SceneFile {
         if image.height == 0 {
             return Err(error(name, "image.height", "must be at least 1"));
         }
+        let limits = &config.limits;
+        let pixels = u64::from(image.width) * u64::from(image.height);
+        if pixels > limits.pixels {
+            return Err(error(
+                name,
+                "image",
+                format!(
+                    "{}x{} is {pixels} pixels, more than the limit of {} ({} MB of linear pixels \
+                     at 12 bytes each); to render it anyway, raise the limit with \
+                     `render --limit-pixels {pixels}`",
+                    image.width,
+                    image.height,
+                    limits.pixels,
+                    pixels.saturating_mul(12) / 1_000_000,
+                ),
+            ));
+        }
 
         let c = &self.camera;
         let camera = Camera {
@@ -585,6 +662,17 @@ impl SceneFile {
                 name,
                 "render.max_depth",
                 "must be at least 1 (the primary ray)",
+            ));
+        }
+        if r.max_depth > limits.depth {
+            return Err(error(
+                name,
+                "render.max_depth",
+                format!(
+                    "{} is more than the limit of {}; to trace deeper anyway, raise it with \
+                     `render --limit-depth {}`",
+                    r.max_depth, limits.depth, r.max_depth
+                ),
             ));
         }
         let settings = TraceSettings {
@@ -618,6 +706,18 @@ impl SceneFile {
                             return Err(error(name, field(f), "must be at least 1"));
                         }
                     }
+                    let samples = u64::from(samples_u) * u64::from(samples_v);
+                    if samples > u64::from(limits.light_samples) {
+                        return Err(error(
+                            name,
+                            field("samples_u"),
+                            format!(
+                                "samples_u × samples_v = {samples} point lights, more than the \
+                                 limit of {}; raise it with `render --limit-light-samples {samples}`",
+                                limits.light_samples
+                            ),
+                        ));
+                    }
                     let area = AreaLight {
                         corner: check.vec3(&field("corner"), corner)?,
                         edge_u: check.vec3(&field("edge_u"), edge_u)?,
@@ -626,6 +726,16 @@ impl SceneFile {
                         samples_v,
                         intensity: check.color(&field("intensity"), intensity)?,
                     };
+                    // A rectangle of no area would stack its point lights in one point
+                    // (or along a line): refused, as a point light says that plainly.
+                    if area.edge_u.cross(area.edge_v).length_squared() == 0.0 {
+                        return Err(error(
+                            name,
+                            field("edge_u"),
+                            "edge_u and edge_v span no area (one is zero or they are parallel); \
+                             for a light of no size use a point light",
+                        ));
+                    }
                     lights.extend(area.point_lights());
                 }
             }
@@ -650,6 +760,8 @@ impl SceneFile {
         }
 
         let mut objects = Vec::new();
+        // The triangles of the meshes and patches so far, against `limits.triangles`.
+        let mut triangles = 0usize;
         for (k, spec) in self.objects.iter().enumerate() {
             let field = |f: &str| format!("objects[{k}].{f}");
             let material = *materials.get(spec.material()).ok_or_else(|| {
@@ -708,8 +820,10 @@ impl SceneFile {
                     transform_to_world,
                     ..
                 } => {
-                    let mesh = shading::Mesh::load_obj(base.join(file))
+                    let path = base.join(file);
+                    let mesh = shading::Mesh::load_obj(&path)
                         .map_err(|e| error(name, field("file"), e.to_string()))?;
+                    check_mesh_size(name, &field("file"), &path, &mesh, &mut triangles, limits)?;
                     let mesh = match transform_to_world {
                         Some(t) => {
                             mesh.transform(check.transform(&field("transform_to_world"), t)?)
@@ -734,9 +848,22 @@ impl SceneFile {
                             ));
                         }
                     }
-                    let patches = shading::teapot::load_bpt(base.join(file))
+                    let path = base.join(file);
+                    let patches = shading::teapot::load_bpt(&path)
                         .map_err(|e| error(name, field("file"), e.to_string()))?;
+                    // Each patch is cut into 2 · 2^u_steps · 2^v_steps triangles: counted before they are made.
+                    let planned = patches.len() * 2 << (u_steps + v_steps);
+                    if triangles + planned > limits.triangles {
+                        return Err(too_many_triangles(
+                            name,
+                            &field("file"),
+                            &path,
+                            triangles + planned,
+                            limits,
+                        ));
+                    }
                     let mesh = crate::mesh::tessellate_patches(&patches, u_steps, v_steps);
+                    check_mesh_size(name, &field("file"), &path, &mesh, &mut triangles, limits)?;
                     let to_world =
                         check.transform(&field("transform_to_world"), transform_to_world)?;
                     mesh_object(mesh.transform(to_world * bpt_y_up_to_file()), material)
@@ -792,6 +919,54 @@ impl SceneFile {
     }
 }
 
+/// Refuses a mesh with no triangles (it would render as nothing, silently) and
+/// counts its triangles against `limits.triangles`.
+fn check_mesh_size(
+    name: &str,
+    field: &str,
+    path: &Path,
+    mesh: &shading::Mesh,
+    triangles: &mut usize,
+    limits: &Limits,
+) -> Result<(), SceneError> {
+    if mesh.triangle_count() == 0 {
+        return Err(error(
+            name,
+            field,
+            format!(
+                "{}: the mesh has no triangles, so it would not be seen; \
+                 remove the object from the scene if that is meant",
+                path.display()
+            ),
+        ));
+    }
+    *triangles += mesh.triangle_count();
+    if *triangles > limits.triangles {
+        return Err(too_many_triangles(name, field, path, *triangles, limits));
+    }
+    Ok(())
+}
+
+/// The error of a scene whose meshes, up to `path`, hold `count` triangles, more than the limit.
+fn too_many_triangles(
+    name: &str,
+    field: &str,
+    path: &Path,
+    count: usize,
+    limits: &Limits,
+) -> SceneError {
+    error(
+        name,
+        field,
+        format!(
+            "{}: the scene's meshes reach {count} triangles, more than the limit of {}; \
+             raise it with `render --limit-triangles {count}`",
+            path.display(),
+            limits.triangles
+        ),
+    )
+}
+
 /// The rotation that undoes shading's `.bpt` loader turning the file y up: `(x, y, z) → (x, −z, y)`.
 fn bpt_y_up_to_file() -> Mat4 {
     Mat4::from_mat3(Mat3::from_cols(Vec3::X, Vec3::Z, Vec3::NEG_Y))
@@ -811,6 +986,71 @@ fn mesh_object(mesh: shading::Mesh, material: Material) -> Object {
     }
 }
 
+/// Deserializes `value`, the part of the file at `field`; an error names the
+/// field path down to the value that is wrong, e.g. `render.max_depth`.
+///
+/// [`serde_path_to_error`] follows the path through structs, lists and maps.
+/// It loses it inside an internally tagged enum (a light or an object, whose
+/// `type` picks the variant: serde reads such a value whole before it looks
+/// at its fields), so there [`culprit_field`] finds the field by trying them
+/// one at a time.
+fn deserialize_at<T: DeserializeOwned>(
+    value: &Value,
+    field: &str,
+    file: &str,
+) -> Result<T, SceneError> {
+    serde_path_to_error::deserialize::<_, T>(value).map_err(|e| {
+        let mut path = field.to_owned();
+        for segment in e.path().iter() {
+            use serde_path_to_error::Segment;
+            match segment {
+                Segment::Seq { index } => path.push_str(&format!("[{index}]")),
+                Segment::Map { key } => push_key(&mut path, key),
+                Segment::Enum { variant } => push_key(&mut path, variant),
+                Segment::Unknown => {}
+            }
+        }
+        let problem = e.into_inner().to_string();
+        if path == field
+            && let Some(key) = culprit_field::<T>(value)
+        {
+            push_key(&mut path, &key);
+        }
+        error(file, path, problem)
+    })
+}
+
+/// Appends `.key` to a field path (or `key` to an empty one).
+fn push_key(path: &mut String, key: &str) {
+    if !path.is_empty() {
+        path.push('.');
+    }
+    path.push_str(key);
+}
+
+/// The field of a tagged object (`{ "type": …, … }`) whose value makes it fail
+/// to deserialize as `T`, if one field alone does.
+///
+/// Each field is tried with the tag alone: with the wrong one the error is
+/// about its value; with a good one it is only that the other fields are missing.
+fn culprit_field<T: DeserializeOwned>(value: &Value) -> Option<String> {
+    let Value::Object(map) = value else {
+        return None;
+    };
+    let tag = map.get("type")?;
+    map.iter()
+        .filter(|(key, _)| key.as_str() != "type")
+        .find(|(key, v)| {
+            let probe = Value::Object(Map::from_iter([
+                ("type".to_owned(), tag.clone()),
+                ((*key).clone(), (*v).clone()),
+            ]));
+            serde_json::from_value::<T>(probe)
+                .is_err_and(|e| !e.to_string().starts_with("missing field"))
+        })
+        .map(|(key, _)| key.clone())
+}
+
 /// Takes the required `key` out of `map` and deserializes it, naming it in errors.
 fn take<T: DeserializeOwned>(
     map: &mut Map<String, Value>,
@@ -820,7 +1060,7 @@ fn take<T: DeserializeOwned>(
     let value = map
         .remove(key)
         .ok_or_else(|| error(file, key, format!("missing field `{key}`")))?;
-    serde_json::from_value(value).map_err(|e| error(file, key, e.to_string()))
+    deserialize_at(&value, key, file)
 }
 
 /// Takes the optional `key` out of `map`.
@@ -831,9 +1071,7 @@ fn take_optional<T: DeserializeOwned>(
 ) -> Result<Option<T>, SceneError> {
     match map.remove(key) {
         None => Ok(None),
-        Some(value) => serde_json::from_value(value)
-            .map(Some)
-            .map_err(|e| error(file, key, e.to_string())),
+        Some(value) => deserialize_at(&value, key, file).map(Some),
     }
 }
 
@@ -847,12 +1085,9 @@ fn take_list<T: DeserializeOwned>(
         return Err(error(file, key, "must be a list"));
     };
     items
-        .into_iter()
+        .iter()
         .enumerate()
-        .map(|(k, item)| {
-            serde_json::from_value(item)
-                .map_err(|e| error(file, format!("{key}[{k}]"), e.to_string()))
-        })
+        .map(|(k, item)| deserialize_at(item, &format!("{key}[{k}]"), file))
         .collect()
 }
 
@@ -866,11 +1101,9 @@ fn take_map<T: DeserializeOwned>(
         return Err(error(file, key, "must be an object of named entries"));
     };
     entries
-        .into_iter()
+        .iter()
         .map(|(name, item)| {
-            serde_json::from_value(item)
-                .map(|v| (name.clone(), v))
-                .map_err(|e| error(file, format!("{key}.{name}"), e.to_string()))
+            deserialize_at(item, &format!("{key}.{name}"), file).map(|v| (name.clone(), v))
         })
         .collect()
 }

@@ -275,6 +275,7 @@ fn the_accelerator_is_the_files_choice_or_the_default_and_an_unknown_name_is_an_
     let file = SceneFile::parse(&grid.to_string(), "grid.json").unwrap();
     let config = SceneConfig {
         accelerator: Some(AcceleratorKind::Octree),
+        ..SceneConfig::default()
     };
     let overridden = file.build("grid.json", Path::new(MODELS), &config).unwrap();
     assert_eq!(

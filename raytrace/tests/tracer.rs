@@ -463,6 +463,7 @@ fn every_accelerator_renders_the_same_image_bit_for_bit() {
         let render = |kind: AcceleratorKind| {
             let config = SceneConfig {
                 accelerator: Some(kind),
+                ..SceneConfig::default()
             };
             let scene = file.build(name, Path::new("."), &config).unwrap();
             assert_eq!(scene.tracer.world.objects.accelerator(), kind);

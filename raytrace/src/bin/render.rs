@@ -4,9 +4,12 @@
 //! cargo run --release -p raytrace --bin render -- SCENE.json --output OUT.png
 //!     [--linear] [--accelerator NAME] [--threads N] [--supersampling none|ss3]
 //!     [--size WxH] [--ray-tree I,J TREE.json] [--povray OUT.pov] [--compare REF.png] [--quiet]
+//!     [--limit-pixels N] [--limit-depth N] [--limit-light-samples N] [--limit-triangles N]
 //! ```
 //!
-//! `render --help` describes every flag and its default. The scene's rays
+//! `render --help` describes every flag and its default. The `--limit-…`
+//! flags raise the limits a scene is checked against before anything is
+//! allocated ([`raytrace::scene::Limits`]). The scene's rays
 //! find their hits through the acceleration structure `--accelerator` names
 //! (or the scene file's `render.accelerator`, else `bvh_sah`, the fastest):
 //! render one scene with each and compare the times; the images are the
@@ -19,7 +22,7 @@
 use clap::Parser;
 use raytrace::accel::AcceleratorKind;
 use raytrace::render::RenderConfig;
-use raytrace::scene::{SceneConfig, SceneFile, Supersampling};
+use raytrace::scene::{Limits, SceneConfig, SceneFile, Supersampling};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -81,6 +84,22 @@ struct Args {
     /// No progress bar and no summary line [default: both, on stderr].
     #[arg(short, long)]
     quiet: bool,
+
+    /// Refuse images of more pixels than this (width x height) [default: 16777216, 4096 x 4096].
+    #[arg(long, value_name = "N", default_value_t = Limits::PIXELS, hide_default_value = true)]
+    limit_pixels: u64,
+
+    /// Refuse a render.max_depth above this [default: 64].
+    #[arg(long, value_name = "N", default_value_t = Limits::DEPTH, hide_default_value = true)]
+    limit_depth: u32,
+
+    /// Refuse an area light of more point lights (samples_u x samples_v) than this [default: 4096].
+    #[arg(long, value_name = "N", default_value_t = Limits::LIGHT_SAMPLES, hide_default_value = true)]
+    limit_light_samples: u32,
+
+    /// Refuse scenes whose meshes and patches hold more triangles than this [default: 4000000].
+    #[arg(long, value_name = "N", default_value_t = Limits::TRIANGLES, hide_default_value = true)]
+    limit_triangles: usize,
 }
 
 /// `WxH` as two positive numbers.
@@ -122,6 +141,12 @@ fn run(args: Args) -> Result<(), String> {
     // Everything is checked before anything is written.
     let config = SceneConfig {
         accelerator: args.accelerator,
+        limits: Limits {
+            pixels: args.limit_pixels,
+            depth: args.limit_depth,
+            light_samples: args.limit_light_samples,
+            triangles: args.limit_triangles,
+        },
     };
     let scene = file
         .build(&name, base, &config)
