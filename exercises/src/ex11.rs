@@ -201,7 +201,7 @@ pub fn spheres_against_povray(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use raytrace::povray::{povray_installed, to_pov};
+    use raytrace::povray::{povray_for_test, to_pov};
 
     fn spheres_pov() -> String {
         let path = &scene_path();
@@ -261,8 +261,7 @@ mod tests {
 
     #[test]
     fn povray_renders_the_export_as_our_tracer_does() {
-        if !povray_installed() {
-            println!("skipped: povray not installed");
+        if !povray_for_test("povray_renders_the_export_as_our_tracer_does") {
             return;
         }
         let two = spheres_against_povray(160, 120, CameraForm::LookAtAngle).unwrap();
@@ -278,8 +277,7 @@ mod tests {
 
     #[test]
     fn without_the_shadow_twin_povray_lets_light_through_the_glass() {
-        if !povray_installed() {
-            println!("skipped: povray not installed");
+        if !povray_for_test("without_the_shadow_twin_povray_lets_light_through_the_glass") {
             return;
         }
         // Drop the twin and the glass's `no_shadow`: POV-Ray's own filtered shadows.

@@ -417,6 +417,50 @@ pub fn povray_installed() -> bool {
         .is_ok_and(|o| o.status.success() || !o.stdout.is_empty() || !o.stderr.is_empty())
 }
 
+/// Whether a test that needs `povray` can run; `test` names it in the message.
+///
+/// `true` where `povray` is installed. Where it is missing the test must say
+/// so and stop, never pass as if it had compared: it prints `skipped: …`,
+/// unless the environment variable `CI` is `true` (`.ci/run` installs
+/// povray, so there a missing one is a broken machine), where it panics so
+/// that the test fails. See [`skip_or_fail`] for the rule itself.
+pub fn povray_for_test(test: &str) -> bool {
+    let ci = std::env::var("CI").ok();
+    match skip_or_fail(povray_installed(), ci.as_deref(), POVRAY, test) {
+        Ok(run) => run,
+        Err(message) => panic!("{message}"),
+    }
+}
+
+/// The rule of a test that needs an external `program`: run it (`Ok(true)`)
+/// where the program is `installed`, else skip it with a printed message
+/// (`Ok(false)`), except under `CI=true`, where it is an error.
+///
+/// ```
+/// use raytrace::povray::skip_or_fail;
+/// assert_eq!(skip_or_fail(true, Some("true"), "povray", "t"), Ok(true));
+/// assert_eq!(skip_or_fail(false, None, "povray", "t"), Ok(false));
+/// assert!(skip_or_fail(false, Some("true"), "povray", "t").unwrap_err().contains("CI=true"));
+/// ```
+pub fn skip_or_fail(
+    installed: bool,
+    ci: Option<&str>,
+    program: &str,
+    test: &str,
+) -> Result<bool, String> {
+    if installed {
+        Ok(true)
+    } else if ci == Some("true") {
+        Err(format!(
+            "{test} needs `{program}`, which is not installed, and CI=true: \
+             install it (.ci/run does) rather than skip the comparison"
+        ))
+    } else {
+        println!("skipped: {test} needs `{program}`, which is not installed (.ci/run installs it)");
+        Ok(false)
+    }
+}
+
 /// Renders POV-Ray scene text at `width × height` with the `povray` program and returns the image as linear values.
 ///
 /// Writes `<stem>.pov` and `<stem>.png` into `dir` and runs, in `dir` (so

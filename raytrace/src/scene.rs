@@ -540,7 +540,7 @@ impl Scene {
     /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json")).unwrap();
     /// let bad = text.replacen("\"radius\"", "\"radus\"", 1);
     /// let e = Scene::from_json_str(&bad, "spheres.json", ".".as_ref()).unwrap_err();
-    /// assert_eq!(e.field, "objects[1]");
+    /// assert_eq!(e.field, "objects[1].radus");
     /// assert!(e.problem.contains("unknown field `radus`"), "{e}");
     /// ```
     pub fn from_json_str(text: &str, name: &str, base: &Path) -> Result<Scene, SceneError> {
@@ -1012,7 +1012,7 @@ fn deserialize_at<T: DeserializeOwned>(
         }
         let problem = e.into_inner().to_string();
         if path == field
-            && let Some(key) = culprit_field::<T>(value)
+            && let Some(key) = culprit_field::<T>(value, &problem)
         {
             push_key(&mut path, &key);
         }
@@ -1028,26 +1028,29 @@ fn push_key(path: &mut String, key: &str) {
     path.push_str(key);
 }
 
-/// The field of a tagged object (`{ "type": …, … }`) whose value makes it fail
-/// to deserialize as `T`, if one field alone does.
+/// The field of a tagged object (`{ "type": …, … }`) whose value alone makes
+/// it fail to deserialize as `T` with `problem`, if there is one.
 ///
-/// Each field is tried with the tag alone: with the wrong one the error is
-/// about its value; with a good one it is only that the other fields are missing.
-fn culprit_field<T: DeserializeOwned>(value: &Value) -> Option<String> {
+/// The tag is tried alone first (an unknown `type`), then each field with the
+/// tag: the field that gives the same error is the one to blame. A missing
+/// field is blamed on no field of this object, only on a nested one (an
+/// object or list that lacks a field of its own).
+fn culprit_field<T: DeserializeOwned>(value: &Value, problem: &str) -> Option<String> {
     let Value::Object(map) = value else {
         return None;
     };
-    let tag = map.get("type")?;
+    let tag = ("type".to_owned(), map.get("type")?.clone());
+    let fails_alike = |entries: Vec<(String, Value)>| {
+        serde_json::from_value::<T>(Value::Object(Map::from_iter(entries)))
+            .is_err_and(|e| e.to_string() == problem)
+    };
+    let missing = problem.starts_with("missing field");
+    if !missing && fails_alike(vec![tag.clone()]) {
+        return Some("type".into());
+    }
     map.iter()
-        .filter(|(key, _)| key.as_str() != "type")
-        .find(|(key, v)| {
-            let probe = Value::Object(Map::from_iter([
-                ("type".to_owned(), tag.clone()),
-                ((*key).clone(), (*v).clone()),
-            ]));
-            serde_json::from_value::<T>(probe)
-                .is_err_and(|e| !e.to_string().starts_with("missing field"))
-        })
+        .filter(|(key, v)| key.as_str() != "type" && (!missing || v.is_object() || v.is_array()))
+        .find(|(key, v)| fails_alike(vec![tag.clone(), ((*key).clone(), (*v).clone())]))
         .map(|(key, _)| key.clone())
 }
 

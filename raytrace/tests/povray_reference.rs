@@ -36,7 +36,7 @@
 //! The shading itself (Blinn-Phong, the weights, the recursion rules)
 //! matches POV-Ray to a 16-bit step everywhere else.
 
-use raytrace::povray::{compare, povray_installed, read_linear_png, render_with_povray, to_pov};
+use raytrace::povray::{compare, povray_for_test, read_linear_png, render_with_povray, to_pov};
 use raytrace::render::RenderConfig;
 use raytrace::scene::{Scene, SceneConfig, SceneFile};
 use std::path::Path;
@@ -87,8 +87,7 @@ fn spheres_json_matches_the_povray_reference_to_50_db() {
 /// The sphereflake (7,381 spheres and a floor) rendered by us and by POV-Ray from our export, at 160 × 120.
 #[test]
 fn the_sphereflake_matches_povrays_render_of_its_export_to_50_db() {
-    if !povray_installed() {
-        println!("skipped: povray is not installed (.ci/run installs it)");
+    if !povray_for_test("the_sphereflake_matches_povrays_render_of_its_export_to_50_db") {
         return;
     }
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/sphereflake.json");

@@ -53,19 +53,19 @@ fn an_unknown_key_is_an_error_that_names_it() {
     let mut camera = spheres();
     camera["camera"]["fov"] = json!(40.0);
     let e = error_of(&camera);
-    assert_eq!(e.field, "camera");
+    assert_eq!(e.field, "camera.fov");
     assert!(e.problem.contains("unknown field `fov`"), "{e}");
 
     let mut object = spheres();
     object["objects"][2]["radus"] = json!(1.0);
     let e = error_of(&object);
-    assert_eq!(e.field, "objects[2]");
+    assert_eq!(e.field, "objects[2].radus");
     assert!(e.problem.contains("unknown field `radus`"), "{e}");
 
     let mut material = spheres();
     material["materials"]["glass"]["ior"] = json!(1.5);
     let e = error_of(&material);
-    assert_eq!(e.field, "materials.glass");
+    assert_eq!(e.field, "materials.glass.ior");
     assert!(e.problem.contains("unknown field `ior`"), "{e}");
 }
 
@@ -162,16 +162,16 @@ fn a_value_of_the_wrong_type_or_an_unknown_object_type_is_an_error() {
     let mut cube = spheres();
     cube["objects"][1]["type"] = json!("cube");
     let e = error_of(&cube);
-    assert_eq!(e.field, "objects[1]");
+    assert_eq!(e.field, "objects[1].type");
     assert!(e.problem.contains("unknown variant `cube`"), "{e}");
 
     let mut sampling = spheres();
     sampling["render"]["supersampling"] = json!("ss4");
-    assert_eq!(error_of(&sampling).field, "render");
+    assert_eq!(error_of(&sampling).field, "render.supersampling");
 
     let mut text = spheres();
     text["image"]["width"] = json!("640");
-    assert_eq!(error_of(&text).field, "image");
+    assert_eq!(error_of(&text).field, "image.width");
 }
 
 #[test]
@@ -237,7 +237,7 @@ fn bezier_patches_are_cut_into_2_to_the_u_steps_by_2_to_the_v_steps_sub_patches(
     let e = error_of(&with_a_teapot(Some(json!({"u_steps": 9, "v_steps": 2}))));
     assert_eq!(e.field, "objects[4].tessellation.u_steps");
     let e = error_of(&with_a_teapot(Some(json!({"u_steps": 2}))));
-    assert_eq!(e.field, "objects[4]");
+    assert_eq!(e.field, "objects[4].tessellation");
     assert!(e.problem.contains("missing field `v_steps`"), "{e}");
 }
 
@@ -286,7 +286,7 @@ fn the_accelerator_is_the_files_choice_or_the_default_and_an_unknown_name_is_an_
     let mut unknown = spheres();
     unknown["render"]["accelerator"] = json!("bsp");
     let e = error_of(&unknown);
-    assert_eq!(e.field, "render");
+    assert_eq!(e.field, "render.accelerator");
     assert!(e.problem.contains("unknown variant `bsp`"), "{e}");
     assert!(e.problem.contains("bvh_sah"), "{e}");
 }
