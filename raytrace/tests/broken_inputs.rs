@@ -136,7 +136,11 @@ fn a_depth_beyond_the_limit_renders_once_the_limit_is_raised() {
 
 #[test]
 fn a_usage_error_prints_the_usage_and_exits_with_2() {
-    for args in [&["--no-such-flag"][..], &[][..], &["valid.json", "valid.json", "-o", "x.png"][..]] {
+    for args in [
+        &["--no-such-flag"][..],
+        &[][..],
+        &["valid.json", "valid.json", "-o", "x.png"][..],
+    ] {
         let out = Command::new(RENDER)
             .current_dir(CORPUS)
             .args(args)

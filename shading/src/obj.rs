@@ -12,7 +12,8 @@
 //! make it panic. So each line is checked first, and a bad one becomes a
 //! [`MeshError`] naming the file and the line: a malformed number, a NaN or
 //! infinite coordinate, a face index out of range, a face with fewer than
-//! three vertices, faces that give normals mixed with faces that do not.
+//! three vertices, faces that give normals mixed with faces that do not,
+//! a normal of length zero. The normals a file gives are made unit length.
 //! Materials (`mtllib`, `usemtl`) are ignored: section 5.2 colours a mesh
 //! with one [`lighting::Material`].
 
@@ -75,10 +76,12 @@ fn from_tobj(m: &tobj::Mesh) -> Mesh {
         .map(|p| Vec3::new(p[0], p[1], p[2]))
         .collect();
     let n = positions.len();
+    // A file's normals need not be unit length: they are made so here, as `Mesh` promises
+    // (a zero one was refused by `check_lines`).
     let normals = (m.normals.len() == 3 * n && n > 0).then(|| {
         m.normals
             .chunks_exact(3)
-            .map(|p| Vec3::new(p[0], p[1], p[2]))
+            .map(|p| unit_normal(Vec3::new(p[0], p[1], p[2])).unwrap_or(Vec3::ZERO))
             .collect()
     });
     let uvs = (m.texcoords.len() == 2 * n && n > 0).then(|| {
@@ -97,6 +100,13 @@ fn from_tobj(m: &tobj::Mesh) -> Mesh {
             .map(|t| [t[0], t[1], t[2]])
             .collect(),
     }
+}
+
+/// `n` made unit length, scaled by its largest component first so that a
+/// finite but huge or tiny normal (whose squared length would overflow or
+/// underflow) keeps its direction; `None` for a zero (or non-finite) one.
+fn unit_normal(n: Vec3) -> Option<Vec3> {
+    (n / n.abs().max_element()).try_normalize()
 }
 
 /// How many of each element the file has defined so far, to check face indices against.
@@ -158,6 +168,12 @@ fn check_lines(text: &str, name: &str) -> Result<(), MeshError> {
                         "a normal `vn x y z` needs 3 numbers, found {}",
                         values.len()
                     ))));
+                }
+                // Normals are made unit length when read; one of length zero has no direction.
+                if unit_normal(Vec3::new(values[0], values[1], values[2])).is_none() {
+                    return Err(err(Problem::Malformed(
+                        "a normal `vn x y z` of length zero has no direction".into(),
+                    )));
                 }
                 counts.normals += 1;
             }

@@ -297,6 +297,13 @@ fn parse_point(line: &str) -> Result<DVec3, Problem> {
         if !x.is_finite() {
             return Err(Problem::NotFinite);
         }
+        // The patches are read in f64 but tessellated into an f32 mesh: a point beyond
+        // f32's range would turn into an infinite vertex there.
+        if (*x as f32).is_infinite() {
+            return Err(Problem::Malformed(format!(
+                "`{w}` in a control point is beyond the range of a 32-bit float (±3.4e38)"
+            )));
+        }
     }
     Ok(DVec3::from_array(xyz))
 }
