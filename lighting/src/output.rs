@@ -166,17 +166,27 @@ pub fn write_atomically(
     let mut temp_name = std::ffi::OsString::from(".");
     temp_name.push(name);
     temp_name.push(format!(".{}.tmp", std::process::id()));
-    let temp = parent.join(temp_name);
+    let temp = TempFile(parent.join(temp_name));
     let result = (|| {
-        let mut file = io::BufWriter::new(std::fs::File::create(&temp)?);
+        let mut file = io::BufWriter::new(std::fs::File::create(&temp.0)?);
         write(&mut file)?;
         file.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&temp, path)
+        std::fs::rename(&temp.0, path)
     })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
+    // On an error, and on a panic in `write` too, `temp` is removed as it is dropped
+    // (after the rename there is nothing left to remove).
+    drop(temp);
     result.map_err(fail)
+}
+
+/// The temporary file of [`write_atomically`], removed when dropped, whether
+/// the write returned an error or panicked half-way.
+struct TempFile(PathBuf);
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
 }
 // ANCHOR_END: write_atomically
 
@@ -320,6 +330,53 @@ pub fn grid(images: &[LinearImage], columns: usize, gap: u32, background: [f32; 
 
 #[cfg(test)]
 mod tests {
+    /// The files left in `dir`, sorted.
+    fn files_in(dir: &std::path::Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn an_interrupted_write_leaves_the_previous_file_intact_and_no_temporary_file() {
+        use std::io::Write;
+        let dir = std::env::temp_dir().join(format!("lighting_interrupted_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let path = dir.join("image.csv");
+        super::write_text(&path, "method,param,error,seconds\ngood,1,0.5,2\n").unwrap();
+        let before = std::fs::read(&path).unwrap();
+
+        // The writer fails midway, after 64 KiB: more than the buffer, so bytes reached the disk.
+        let failed = super::write_atomically(&path, |w| {
+            w.write_all(&[b'x'; 65536])?;
+            Err(std::io::Error::other("the disk is full"))
+        });
+        let e = failed.unwrap_err();
+        assert!(e.to_string().contains("the disk is full"), "{e}");
+        assert_eq!(std::fs::read(&path).unwrap(), before);
+        assert_eq!(files_in(&dir), ["image.csv"]);
+
+        // The writer panics midway (a bug, or an interrupted render): the same.
+        let panicked = std::panic::catch_unwind(|| {
+            super::write_atomically(&path, |w| {
+                w.write_all(&[b'y'; 65536])?;
+                panic!("interrupted");
+            })
+        });
+        assert!(panicked.is_err());
+        assert_eq!(std::fs::read(&path).unwrap(), before);
+        assert_eq!(files_in(&dir), ["image.csv"]);
+
+        // And a good write still replaces it whole.
+        super::write_text(&path, "new").unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new");
+        assert_eq!(files_in(&dir), ["image.csv"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
     #[test]
     fn the_srgb8_table_gives_srgb_encodes_codes_around_every_step_and_between() {
         use crate::color::srgb_encode;
