@@ -58,75 +58,84 @@ struct Options {
     brute_force: bool,
 }
 
-fn usage() -> ! {
-    eprintln!(
-        "usage: primary_rays (MESH.obj | --teapot N) [--up y|z] [--width W] [--height H] \
-         [--repeat R] [--threads T] [--only NAME,NAME] [--brute-force]"
-    );
-    std::process::exit(2)
+/// The up axis of the mesh's file.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum UpArg {
+    /// y up (OBJ files).
+    Y,
+    /// z up (the benchmark teapot).
+    Z,
 }
 
+/// Times the acceleration structures' primary rays on a mesh (the benchmark of section 5.3.5).
+#[derive(clap::Parser, Debug)]
+#[command(name = "primary_rays")]
+#[command(group(clap::ArgGroup::new("input").required(true).args(["mesh", "teapot"])))]
+struct Args {
+    /// The mesh, an OBJ file [or --teapot].
+    #[arg(value_name = "MESH.obj")]
+    mesh: Option<String>,
+    /// The benchmark's teapot at N x N quads per patch, in place of a file.
+    #[arg(long, value_name = "N")]
+    teapot: Option<u32>,
+    /// The up axis [default: y for a file, z for the teapot].
+    #[arg(long, value_enum)]
+    up: Option<UpArg>,
+    /// The image's width.
+    #[arg(long, value_name = "W", default_value_t = DEFAULT_SIZE, value_parser = clap::value_parser!(u32).range(1..))]
+    width: u32,
+    /// The image's height.
+    #[arg(long, value_name = "H", default_value_t = DEFAULT_SIZE, value_parser = clap::value_parser!(u32).range(1..))]
+    height: u32,
+    /// Runs of each structure (the median is reported).
+    #[arg(long, value_name = "R", default_value_t = 5, value_parser = clap::value_parser!(u64).range(1..))]
+    repeat: u64,
+    /// Threads [default: all cores].
+    #[arg(long, value_name = "T", value_parser = clap::value_parser!(u64).range(1..))]
+    threads: Option<u64>,
+    /// Only these structures, comma-separated [default: all].
+    #[arg(long, value_name = "NAME,NAME", value_delimiter = ',')]
+    only: Option<Vec<String>>,
+    /// Also time the brute-force search.
+    #[arg(long)]
+    brute_force: bool,
+}
+
+/// The arguments; exits with 2 and the usage on a usage error, with 2 and the reason on a bad mesh.
 fn parse_options() -> Options {
-    let mut args = std::env::args().skip(1);
-    let (mut path, mut teapot, mut up) = (None, None, None);
-    let (mut width, mut height, mut repeat) = (DEFAULT_SIZE, DEFAULT_SIZE, 5);
-    let mut threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let (mut only, mut brute_force) = (None, false);
-    let number =
-        |v: Option<String>| -> u64 { v.and_then(|v| v.parse().ok()).unwrap_or_else(|| usage()) };
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--teapot" => teapot = Some(number(args.next()) as u32),
-            "--up" => {
-                up = Some(match args.next().as_deref() {
-                    Some("y") => Up::Y,
-                    Some("z") => Up::Z,
-                    _ => usage(),
-                })
-            }
-            "--width" => width = number(args.next()) as u32,
-            "--height" => height = number(args.next()) as u32,
-            "--repeat" => repeat = (number(args.next()) as usize).max(1),
-            "--threads" => threads = (number(args.next()) as usize).max(1),
-            "--only" => {
-                only = Some(
-                    args.next()
-                        .unwrap_or_else(|| usage())
-                        .split(',')
-                        .map(str::to_owned)
-                        .collect(),
-                )
-            }
-            "--brute-force" => brute_force = true,
-            "--help" | "-h" => usage(),
-            _ if !arg.starts_with("--") && path.is_none() => path = Some(arg),
-            _ => usage(),
-        }
-    }
-    let (mesh, scene, default_up) = match (teapot, path) {
-        (Some(n), None) => (benchmark_teapot(n), format!("teapot-n{n}"), Up::Z),
+    let args = <Args as clap::Parser>::parse();
+    let (mesh, scene, default_up) = match (args.teapot, &args.mesh) {
+        (Some(n), _) => (benchmark_teapot(n), format!("teapot-n{n}"), Up::Z),
         (None, Some(path)) => {
-            let mesh = Mesh::load_obj(&path).unwrap_or_else(|e| {
-                eprintln!("{e}");
-                std::process::exit(1)
+            let mesh = Mesh::load_obj(path).unwrap_or_else(|e| {
+                eprintln!("primary_rays: {e}");
+                std::process::exit(2)
             });
-            let name = std::path::Path::new(&path)
+            let name = std::path::Path::new(path)
                 .file_stem()
                 .map_or(path.clone(), |s| s.to_string_lossy().into_owned());
             (mesh, name, Up::Y)
         }
-        _ => usage(),
+        (None, None) => unreachable!("clap requires a mesh or --teapot"),
+    };
+    let up = match args.up {
+        Some(UpArg::Y) => Up::Y,
+        Some(UpArg::Z) => Up::Z,
+        None => default_up,
     };
     Options {
         mesh,
         scene,
-        up: up.unwrap_or(default_up),
-        width,
-        height,
-        repeat,
-        threads,
-        only,
-        brute_force,
+        up,
+        width: args.width,
+        height: args.height,
+        repeat: args.repeat as usize,
+        threads: args.threads.map_or_else(
+            || std::thread::available_parallelism().map_or(1, |n| n.get()),
+            |t| t as usize,
+        ),
+        only: args.only,
+        brute_force: args.brute_force,
     }
 }
 
@@ -386,8 +395,8 @@ fn main() {
     let options = parse_options();
     let triangles = mesh_triangles(&options.mesh);
     let Some(rays) = PrimaryRays::new(&triangles, options.up, options.width, options.height) else {
-        eprintln!("the mesh has no triangles, or the image no pixels");
-        std::process::exit(1)
+        eprintln!("primary_rays: the mesh has no triangles");
+        std::process::exit(2)
     };
     let ray_hash = format!("{:016x}", rays.ray_hash());
     println!(
