@@ -342,7 +342,6 @@ mod tests {
 
     #[test]
     fn an_interrupted_write_leaves_the_previous_file_intact_and_no_temporary_file() {
-        use std::io::Write;
         let dir = std::env::temp_dir().join(format!("lighting_interrupted_{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         let path = dir.join("image.csv");

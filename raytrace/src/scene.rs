@@ -852,7 +852,7 @@ impl SceneFile {
                     let patches = shading::teapot::load_bpt(&path)
                         .map_err(|e| error(name, field("file"), e.to_string()))?;
                     // Each patch is cut into 2 · 2^u_steps · 2^v_steps triangles: counted before they are made.
-                    let planned = patches.len() * 2 << (u_steps + v_steps);
+                    let planned = (patches.len() * 2) << (u_steps + v_steps);
                     if triangles + planned > limits.triangles {
                         return Err(too_many_triangles(
                             name,
