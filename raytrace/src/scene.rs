@@ -480,8 +480,8 @@ impl Limits {
     /// 64 × 64 point lights per area light: every shadow ray costs a trace per pixel.
     pub const LIGHT_SAMPLES: u32 = 64 * 64;
     /// 4,000,000 triangles: a 1,000,000-triangle mesh renders at 640 × 480 in
-    /// well under 1 GiB (measured in `docs/src/reliability.md`), so this stays
-    /// below a few GiB.
+    /// a peak of 214 MiB (measured with `/usr/bin/time -v`, `docs/src/reliability.md`),
+    /// so this stays under about 0.9 GB.
     pub const TRIANGLES: usize = 4_000_000;
 }
 
