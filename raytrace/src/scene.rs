@@ -1033,8 +1033,8 @@ fn push_key(path: &mut String, key: &str) {
 ///
 /// The tag is tried alone first (an unknown `type`), then each field with the
 /// tag: the field that gives the same error is the one to blame. A missing
-/// field is blamed on no field of this object, only on a nested one (an
-/// object or list that lacks a field of its own).
+/// field is blamed on no field of this object, only on a nested object that
+/// lacks a field of its own.
 fn culprit_field<T: DeserializeOwned>(value: &Value, problem: &str) -> Option<String> {
     let Value::Object(map) = value else {
         return None;
@@ -1044,12 +1044,24 @@ fn culprit_field<T: DeserializeOwned>(value: &Value, problem: &str) -> Option<St
         serde_json::from_value::<T>(Value::Object(Map::from_iter(entries)))
             .is_err_and(|e| e.to_string() == problem)
     };
-    let missing = problem.starts_with("missing field");
-    if !missing && fails_alike(vec![tag.clone()]) {
+    if problem.starts_with("missing field") {
+        // A field missing from a nested object (`tessellation` without `v_steps`) is that
+        // object's: the one without which the error goes away or changes.
+        return map
+            .iter()
+            .filter(|(_, v)| v.is_object())
+            .find(|(key, _)| {
+                let mut without = map.clone();
+                without.remove(key.as_str());
+                !fails_alike(without.into_iter().collect())
+            })
+            .map(|(key, _)| key.clone());
+    }
+    if fails_alike(vec![tag.clone()]) {
         return Some("type".into());
     }
     map.iter()
-        .filter(|(key, v)| key.as_str() != "type" && (!missing || v.is_object() || v.is_array()))
+        .filter(|(key, _)| key.as_str() != "type")
         .find(|(key, v)| fails_alike(vec![tag.clone(), ((*key).clone(), (*v).clone())]))
         .map(|(key, _)| key.clone())
 }
