@@ -105,7 +105,12 @@ fn from_tobj(m: &tobj::Mesh) -> Mesh {
 /// `n` made unit length, scaled by its largest component first so that a
 /// finite but huge or tiny normal (whose squared length would overflow or
 /// underflow) keeps its direction; `None` for a zero (or non-finite) one.
+/// A normal already unit to within rounding is kept bit for bit (a mesh written and read back
+/// keeps its normals exactly).
 fn unit_normal(n: Vec3) -> Option<Vec3> {
+    if (n.length_squared() - 1.0).abs() <= 1e-5 {
+        return Some(n);
+    }
     (n / n.abs().max_element()).try_normalize()
 }
 
