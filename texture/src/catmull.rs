@@ -168,6 +168,8 @@ struct Gather<'a, V: ?Sized> {
     /// The final piece whose projected centre is nearest the pixel's centre,
     /// and that distance², for a pixel that no centre falls in (see [`catmull`]).
     nearest: Option<(f64, Piece)>,
+    /// The final pieces that map to the pixel, if asked for ([`catmull_pieces`]).
+    kept: Option<Vec<Piece>>,
 }
 
 impl<V: SurfaceView + ?Sized> Gather<'_, V> {
@@ -221,6 +223,9 @@ impl<V: SurfaceView + ?Sized> Gather<'_, V> {
             let average = self.average(&piece);
             self.sum += area * average;
             self.weight += area;
+            if let Some(kept) = &mut self.kept {
+                kept.push(piece);
+            }
         } else {
             let d2 = centre.distance_squared(0.5 * (self.pixel_lo + self.pixel_hi));
             if self.nearest.is_none_or(|(best, _)| d2 < best) {
@@ -270,6 +275,51 @@ pub fn catmull<V: SurfaceView + ?Sized>(
     i: u32,
     j: u32,
 ) -> Lookup {
+    subdivide(view, to_st, sat, subdivision, i, j, None).0
+}
+
+/// [`catmull`]'s value of pixel `(i, j)` and the final pieces that map into the pixel, in the
+/// order they were averaged (Fig. 5.31(a) draws them).
+///
+/// ```
+/// use texture::catmull::{catmull, catmull_pieces, Subdivision, SurfaceView};
+/// use texture::{mapping::LinearMap, sat::SummedAreaTable, Texture};
+/// use glam::{DVec2, Vec3};
+/// struct HeadOn;
+/// impl SurfaceView for HeadOn {
+///     fn film(&self, uv: DVec2) -> DVec2 { uv }
+///     fn surface(&self, film: DVec2) -> DVec2 { film }
+/// }
+/// let to_st = LinearMap { scale: glam::Vec2::splat(1.0 / 8.0), offset: glam::Vec2::ZERO };
+/// let sat = SummedAreaTable::new(&Texture::from_fn(8, 8, |a, _| Vec3::splat(a as f32)));
+/// let rule = Subdivision::ProjectedSize { limit: 0.5 };
+/// let (lookup, pieces) = catmull_pieces(&HeadOn, &to_st, &sat, rule, 3, 5);
+/// assert_eq!(pieces.len(), 4); // the pixel split once into its quarters
+/// assert_eq!(lookup, catmull(&HeadOn, &to_st, &sat, rule, 3, 5));
+/// ```
+pub fn catmull_pieces<V: SurfaceView + ?Sized>(
+    view: &V,
+    to_st: &LinearMap,
+    sat: &SummedAreaTable,
+    subdivision: Subdivision,
+    i: u32,
+    j: u32,
+) -> (Lookup, Vec<Piece>) {
+    let (lookup, kept) = subdivide(view, to_st, sat, subdivision, i, j, Some(Vec::new()));
+    (lookup, kept.unwrap_or_default())
+}
+
+/// The subdivision of pixel `(i, j)` (the module doc's steps), keeping the final pieces in
+/// `kept` if it is given.
+fn subdivide<V: SurfaceView + ?Sized>(
+    view: &V,
+    to_st: &LinearMap,
+    sat: &SummedAreaTable,
+    subdivision: Subdivision,
+    i: u32,
+    j: u32,
+    kept: Option<Vec<Piece>>,
+) -> (Lookup, Option<Vec<Piece>>) {
     let pixel_lo = DVec2::new(i as f64, j as f64);
     let pixel_hi = pixel_lo + DVec2::ONE;
     // The start piece: the (u, v) bounding rectangle of the pixel's corners on the surface.
@@ -298,6 +348,7 @@ pub fn catmull<V: SurfaceView + ?Sized>(
         weight: 0.0,
         reads: 0,
         nearest: None,
+        kept,
     };
     gather.visit(start, 0);
     let value = if gather.weight > 0.0 {
@@ -307,10 +358,13 @@ pub fn catmull<V: SurfaceView + ?Sized>(
     } else {
         DVec3::ZERO
     };
-    Lookup {
-        value: value.as_vec3(),
-        texel_reads: gather.reads,
-    }
+    (
+        Lookup {
+            value: value.as_vec3(),
+            texel_reads: gather.reads,
+        },
+        gather.kept,
+    )
 }
 
 #[cfg(test)]

@@ -26,6 +26,7 @@ pub mod environment_maps;
 pub mod fig5_39_pipeline;
 pub mod fig5_40_lod;
 pub mod fig5_41_lod_levels;
+pub mod fig5_42_strips_and_fans;
 pub mod fig5_43_strips;
 pub mod fig5_44_occlusion_culling;
 pub mod fig5_45_panorama;
@@ -38,6 +39,7 @@ pub const ALL: &[Figure] = &[
     fig5_41_lod_levels::FIGURE,
     chart_lod_error::FIGURE,
     chart_lod_frame_rate::FIGURE,
+    fig5_42_strips_and_fans::FIGURE,
     fig5_43_strips::FIGURE,
     chart_strips_cache::FIGURE,
     fig5_44_occlusion_culling::FIGURE,

@@ -23,6 +23,7 @@ pub mod fig5_26_grass_and_sky;
 pub mod fig5_27_bump_spheres;
 pub mod fig5_28_granite;
 pub mod fig5_30_texture_aliasing;
+pub mod fig5_31_prefilter;
 pub mod fig5_32_mipmap_levels;
 pub mod fig5_33_mipmap_lookup;
 pub mod fig5_34_antialiasing;
@@ -38,6 +39,7 @@ pub const ALL: &[Figure] = &[
     fig5_27_bump_spheres::FIGURE,
     fig5_28_granite::FIGURE,
     fig5_30_texture_aliasing::FIGURE,
+    fig5_31_prefilter::FIGURE,
     fig5_32_mipmap_levels::FIGURE,
     fig5_33_mipmap_lookup::FIGURE,
     fig5_34_antialiasing::FIGURE,
