@@ -25,6 +25,7 @@
 
 pub mod figures;
 pub mod gallery;
+pub mod gallery_html;
 pub mod starter;
 
 pub mod ex01;
