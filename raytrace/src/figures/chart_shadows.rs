@@ -69,13 +69,13 @@ pub const FIGURE: Figure = Figure {
 };
 
 /// Image width and height.
-const SIZE: u32 = 256;
+pub const SIZE: u32 = 256;
 /// The point light.
-const LIGHT: Vec3 = Vec3::new(3.0, 5.0, -3.0);
+pub const LIGHT: Vec3 = Vec3::new(3.0, 5.0, -3.0);
 /// How far the volumes are drawn out: beyond the floor, inside the far plane.
-const VOLUME_LENGTH: f32 = 30.0;
+pub const VOLUME_LENGTH: f32 = 30.0;
 /// The slope-scaled bias of the working shadow maps.
-const SLOPE_SCALED: Bias = Bias::SlopeScaled {
+pub const SLOPE_SCALED: Bias = Bias::SlopeScaled {
     constant: 0.0,
     slope: 1.5,
 };
