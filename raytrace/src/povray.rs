@@ -76,8 +76,9 @@ fn dv3(v: DVec3) -> String {
 /// ```
 /// use raytrace::povray::to_pov;
 /// use raytrace::scene::SceneFile;
-/// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json");
-/// let scene = SceneFile::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap();
+/// // The assets are found when the program runs, from the current folder up to the workspace.
+/// let path = lighting::output::assets_dir("raytrace").unwrap().join("spheres.json");
+/// let scene = SceneFile::parse(&std::fs::read_to_string(&path).unwrap(), "spheres.json").unwrap();
 /// let pov = to_pov(&scene, ".".as_ref()).unwrap();
 /// assert!(pov.contains("max_trace_level 8"));
 /// assert!(pov.contains("specular 0.6 roughness 0.016666"));

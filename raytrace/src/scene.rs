@@ -450,7 +450,7 @@ pub struct SceneConfig {
 ///
 /// ```
 /// use raytrace::scene::{Limits, Scene, SceneConfig, SceneFile};
-/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json")).unwrap();
+/// let text = std::fs::read_to_string(lighting::output::assets_dir("raytrace").unwrap().join("spheres.json")).unwrap();
 /// let mut file = SceneFile::parse(&text, "spheres.json").unwrap();
 /// file.image.width = 200_000;
 /// file.image.height = 200_000;
@@ -537,7 +537,7 @@ impl Scene {
     ///
     /// ```
     /// use raytrace::scene::Scene;
-    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/spheres.json")).unwrap();
+    /// let text = std::fs::read_to_string(lighting::output::assets_dir("raytrace").unwrap().join("spheres.json")).unwrap();
     /// let bad = text.replacen("\"radius\"", "\"radus\"", 1);
     /// let e = Scene::from_json_str(&bad, "spheres.json", ".".as_ref()).unwrap_err();
     /// assert_eq!(e.field, "objects[1].radus");
