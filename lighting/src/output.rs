@@ -398,7 +398,7 @@ mod tests {
     }
 
     #[test]
-    #[ignore = "all 1.07e9 floats of [0, 1], about a minute with --release; issue 10"]
+    // All 1.07e9 floats of [0, 1]: about 14 s in the test profile, so it runs with the rest.
     fn every_float_in_the_unit_interval_gets_srgb_encodes_code() {
         use crate::color::srgb_encode;
         let wrong = (0..=1.0f32.to_bits())
