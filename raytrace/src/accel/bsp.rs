@@ -47,7 +47,9 @@
 
 use crate::aabb::{Aabb, gamma};
 use crate::accel::kdtree::{KdCut, KdTree, max_depth};
-use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
+use crate::accel::{
+    Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats, leaf_blocks,
+};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::Vec3;
@@ -436,15 +438,16 @@ impl<P: Primitive> Accelerator<P> for BspTree<P> {
         let prepared = PreparedRay::new(ray);
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, |ids, stats| {
-            for &id in ids {
-                stats.primitive_tests += 1;
-                if self.primitives[id as usize]
-                    .intersect_t(&prepared, t_min, t_max)
-                    .is_some()
-                {
-                    found = true;
-                    return f32::NEG_INFINITY;
-                }
+            if leaf_blocks(
+                &self.primitives,
+                ids.iter().copied(),
+                &prepared,
+                t_min,
+                t_max,
+                stats,
+            ) {
+                found = true;
+                return f32::NEG_INFINITY;
             }
             t_max
         });

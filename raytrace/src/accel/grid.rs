@@ -50,7 +50,9 @@
 //! the grid does not.
 
 use crate::aabb::Aabb;
-use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
+use crate::accel::{
+    Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats, leaf_blocks,
+};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::{UVec3, Vec3};
@@ -464,18 +466,11 @@ impl<P: Primitive> Accelerator<P> for UniformGrid<P> {
         let mut mailbox = Mailbox::new();
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, |ids, _, stats| {
-            for &id in ids {
-                if mailbox.seen(id) {
-                    continue;
-                }
-                stats.primitive_tests += 1;
-                if self.primitives[id as usize]
-                    .intersect_t(&prepared, t_min, t_max)
-                    .is_some()
-                {
-                    found = true;
-                    return Visit::Stop;
-                }
+            // The mailbox skips a primitive already tested in an earlier cell.
+            let untested = ids.iter().copied().filter(|&id| !mailbox.seen(id));
+            if leaf_blocks(&self.primitives, untested, &prepared, t_min, t_max, stats) {
+                found = true;
+                return Visit::Stop;
             }
             Visit::Continue
         });

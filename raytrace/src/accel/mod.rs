@@ -220,6 +220,26 @@ pub struct PrimitiveHit {
     pub primitive: u32,
 }
 
+/// Whether one of the primitives `ids` blocks the ray within `(t_min, t_max)`, stopping at the first.
+///
+/// The leaf test of every structure's any-hit query: a shadow ray needs a
+/// blocker, not the nearest one. Each primitive tested counts in `stats`.
+pub(crate) fn leaf_blocks<P: Primitive>(
+    primitives: &[P],
+    ids: impl IntoIterator<Item = u32>,
+    ray: &PreparedRay,
+    t_min: f32,
+    t_max: f32,
+    stats: &mut Stats,
+) -> bool {
+    ids.into_iter().any(|id| {
+        stats.primitive_tests += 1;
+        primitives[id as usize]
+            .intersect_t(ray, t_min, t_max)
+            .is_some()
+    })
+}
+
 /// The nearest hit found so far while a structure walks, and the one rule by which a new hit replaces it.
 ///
 /// A primitive hit at `t` becomes the nearest if `t` is smaller, or if it is

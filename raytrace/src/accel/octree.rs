@@ -25,7 +25,9 @@
 
 use crate::aabb::Aabb;
 use crate::accel::grid::CELL_PAD;
-use crate::accel::{Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats};
+use crate::accel::{
+    Accelerator, Nearest, PreparedRay, Primitive, PrimitiveHit, Stats, leaf_blocks,
+};
 use crate::ray::Ray;
 use crate::triangle::Triangle;
 use glam::Vec3;
@@ -335,16 +337,16 @@ impl<P: Primitive> Accelerator<P> for Octree<P> {
         let prepared = PreparedRay::new(ray);
         let mut found = false;
         self.walk(ray, t_min, t_max, stats, &mut |ids, t_far, stats| {
-            for &id in ids {
-                stats.primitive_tests += 1;
-                if self.primitives[id as usize]
-                    .intersect_t(&prepared, t_min, t_max)
-                    .is_some()
-                {
-                    found = true;
-                    *t_far = f32::NEG_INFINITY;
-                    return;
-                }
+            if leaf_blocks(
+                &self.primitives,
+                ids.iter().copied(),
+                &prepared,
+                t_min,
+                t_max,
+                stats,
+            ) {
+                found = true;
+                *t_far = f32::NEG_INFINITY;
             }
         });
         found
